@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(mthrl VERSION 0.1.0 LANGUAGES CXX)
+
+# Build tree mirrors the install tree: bin/mthrl, lib/libmthrl_core.so, lib/mthrl/plugins/*.so.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(MTHRL_PLUGIN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/mthrl/plugins)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MTHRL_NATIVE "Compile for the build machine (-march=native); off for portable binaries" ON)
+option(MTHRL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(MTHRL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(MTHRL_WITH_LIBTORCH "Build the opt-in libtorch comparison benchmark" OFF)
+
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(CLI11 REQUIRED)
+
+include(cmake/MthrlModule.cmake)
+
+if(MTHRL_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(MTHRL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+if(MTHRL_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(MTHRL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,69 @@
+# Shared build rules for the core, the host, every plugin, test and benchmark.
+#
+# mthrl_flags carries everything that must be identical across the host and the plugins: the
+# language level, symbol visibility, the target CPU and Eigen's alignment. A plugin compiled with a
+# different -march or EIGEN_MAX_ALIGN_BYTES would pass Eigen objects with another layout, which the
+# plugin handshake detects; using this one target keeps it from happening in the first place.
+
+add_library(mthrl_flags INTERFACE)
+target_compile_features(mthrl_flags INTERFACE cxx_std_20)
+target_compile_options(mthrl_flags INTERFACE -Wall -Wextra -fvisibility=hidden
+                                             -fvisibility-inlines-hidden)
+if(MTHRL_NATIVE)
+  target_compile_options(mthrl_flags INTERFACE -march=native)
+endif()
+# One alignment for everyone, whatever -march enables (AVX would otherwise raise it to 32).
+target_compile_definitions(mthrl_flags INTERFACE EIGEN_MAX_ALIGN_BYTES=32 BOOST_DLL_USE_STD_FS)
+set_target_properties(mthrl_flags PROPERTIES INTERFACE_POSITION_INDEPENDENT_CODE ON)
+
+# mthrl_add_plugin(NAME KIND SOURCES src... [TESTS test_src...] [LIBS lib...])
+#
+# Builds lib/mthrl/plugins/mthrl_<kind>_<name>.so as a MODULE that links only libmthrl_core (plus
+# LIBS), and, when TESTS are given, a GoogleTest executable <name>_test that compiles the plugin's
+# sources directly so its internals can be unit-tested.
+function(mthrl_add_plugin NAME)
+  cmake_parse_arguments(ARG "" "KIND" "SOURCES;TESTS;LIBS" ${ARGN})
+  if(NOT ARG_KIND)
+    message(FATAL_ERROR "mthrl_add_plugin(${NAME}): KIND is required")
+  endif()
+  set(target mthrl_${ARG_KIND}_${NAME})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE mthrl::core ${ARG_LIBS})
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${target}
+                        LIBRARY_OUTPUT_DIRECTORY ${MTHRL_PLUGIN_OUTPUT_DIRECTORY}
+                        BUILD_RPATH "$ORIGIN/../.." INSTALL_RPATH "$ORIGIN/../..")
+  add_dependencies(mthrl_plugins ${target})
+  if(ARG_TESTS AND MTHRL_BUILD_TESTS)
+    set(lib_sources ${ARG_SOURCES})
+    mthrl_add_test(${NAME}_test SOURCES ${ARG_TESTS} ${lib_sources} LIBS ${ARG_LIBS})
+    target_compile_definitions(${NAME}_test PRIVATE MTHRL_PLUGIN_UNDER_TEST)
+  endif()
+endfunction()
+
+# mthrl_add_test(NAME SOURCES src... [LIBS lib...])
+#
+# A GoogleTest executable registered with ctest through gtest_discover_tests. Tests run from the
+# source tree root so that relative fixture paths (../shared/reference/...) resolve the same way
+# for every suite; MTHRL_SOURCE_DIR and MTHRL_BINARY_DIR are passed in as definitions.
+function(mthrl_add_test NAME)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${NAME} ${ARG_SOURCES})
+  target_link_libraries(${NAME} PRIVATE mthrl::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${NAME} PRIVATE MTHRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             MTHRL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_dependencies(${NAME} mthrl_plugins)
+  gtest_discover_tests(${NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# mthrl_add_bench(NAME SOURCES src... [LIBS lib...]): a Google Benchmark program in bench/.
+function(mthrl_add_bench NAME)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${NAME} ${ARG_SOURCES})
+  target_link_libraries(${NAME} PRIVATE mthrl::core benchmark::benchmark ${ARG_LIBS})
+  target_compile_definitions(${NAME} PRIVATE MTHRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endfunction()
+
+# Every plugin is a dependency of this target, so building `mthrl` builds them all.
+add_custom_target(mthrl_plugins)
