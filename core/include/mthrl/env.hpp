@@ -39,6 +39,8 @@ struct StepResult {
 
 class MTHRL_API Env : public PluginObject {
  public:
+  ~Env() override;
+
   virtual const EnvSpec& spec() const = 0;
   // Starts a new episode. The same seed gives the same episode.
   virtual void reset(std::uint64_t seed) = 0;

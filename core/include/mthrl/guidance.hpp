@@ -44,6 +44,8 @@ struct MotionGuidance {
 
 class MTHRL_API Guidance : public PluginObject {
  public:
+  ~Guidance() override;
+
   virtual HighActionSpace action_space(const DrivingScene& scene) const = 0;
   virtual MotionGuidance build(const HighAction& action, const DrivingScene& scene) const = 0;
   // Re-expresses the remaining points in the ego's current frame.

@@ -23,6 +23,8 @@ struct PolicyOutput {
 
 class MTHRL_API Policy : public PluginObject {
  public:
+  ~Policy() override;
+
   virtual void act(std::span<const float> observation, ActMode mode, PolicyOutput& out) = 0;
 };
 

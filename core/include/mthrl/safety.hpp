@@ -16,6 +16,8 @@ struct RiskReport {
 
 class MTHRL_API Safety : public PluginObject {
  public:
+  ~Safety() override;
+
   virtual RiskReport risk(const MotionGuidance& guidance, const DrivingScene& scene) const = 0;
 };
 
