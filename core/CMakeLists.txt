@@ -3,22 +3,30 @@
 set(core_sources
     src/config/key_spec.cpp
     src/config/settings.cpp
+    src/config/error.cpp
     src/config/source.cpp
     src/config/yaml_tree.cpp
     src/config/composer.cpp
+    src/config/resolved.cpp
     src/config/schema.cpp
     src/config/suggest.cpp
     src/interfaces.cpp
     src/plugin.cpp
-    src/registry.cpp)
+    src/io/atomic_file.cpp
+    src/handshake_check.cpp
+    src/registry.cpp
+    src/scene.cpp)
 
 # Sub-areas of the core list their own sources.
 set(MTHRL_NN_SOURCES "")
 set(MTHRL_DRIVING_SOURCES "")
+set(MTHRL_TRACKING_SOURCES "")
 include(src/nn/sources.cmake OPTIONAL)
 include(src/driving/sources.cmake OPTIONAL)
+include(src/tracking/sources.cmake OPTIONAL)
 
-add_library(mthrl_core SHARED ${core_sources} ${MTHRL_NN_SOURCES} ${MTHRL_DRIVING_SOURCES})
+add_library(mthrl_core SHARED ${core_sources} ${MTHRL_NN_SOURCES} ${MTHRL_DRIVING_SOURCES}
+                              ${MTHRL_TRACKING_SOURCES})
 add_library(mthrl::core ALIAS mthrl_core)
 target_include_directories(mthrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mthrl_core PUBLIC mthrl_flags Eigen3::Eigen Boost::headers fmt::fmt
@@ -27,5 +35,6 @@ set_target_properties(mthrl_core PROPERTIES OUTPUT_NAME mthrl_core)
 
 add_executable(mthrl host/main.cpp host/cli_plugins.cpp host/cli_validate.cpp host/host_context.cpp)
 target_link_libraries(mthrl PRIVATE mthrl::core CLI11::CLI11)
+target_compile_definitions(mthrl PRIVATE MTHRL_VERSION="${PROJECT_VERSION}")
 set_target_properties(mthrl PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")
 add_dependencies(mthrl mthrl_plugins)

@@ -51,6 +51,10 @@ class MTHRL_API ConfigNode {
   // replaces.
   void merge(const ConfigNode& other);
 
+  // Gives this node, its keys and all its descendants the position `where` (for values parsed out
+  // of a command-line argument, whose inner positions mean nothing to the user).
+  void relocate(const SourceLocation& where);
+
   // Back to YAML text (block style), for the resolved config written into run directories.
   std::string to_yaml() const;
 

@@ -1,0 +1,73 @@
+// mthrl: the host binary. It discovers plugins, then dispatches to a verb.
+//
+// Every failure ends in one line on stderr and a non-zero exit status: 2 for bad input (usage,
+// config, plugin), 1 for a job that failed while running. Nothing escapes as a raw exception.
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "host_context.hpp"
+#include "mthrl/config/error.hpp"
+#include "verbs.hpp"
+
+namespace {
+
+using namespace mthrl::host;
+
+int run(int argc, char** argv) {
+  HostContext context(HostContext::scan_plugin_dirs(argc, argv));
+
+  CLI::App app{"mthrl: multi-timescale hierarchical RL for autonomous driving", "mthrl"};
+  app.set_version_flag("--version", "mthrl " MTHRL_VERSION);
+  app.require_subcommand(1);
+  std::vector<std::string> ignored_dirs;  // collected by scan_plugin_dirs already
+  app.add_option("--plugin-dir", ignored_dirs,
+                 "Search this directory for plugins first (repeatable); then MTHRL_PLUGIN_PATH, "
+                 "then <bin>/../lib/mthrl/plugins")
+      ->type_name("DIR");
+
+  context.registry.discover();
+  std::vector<std::pair<CLI::App*, Handler>> verbs;
+  Handler plugins = add_plugins_verb(app, context);
+  verbs.emplace_back(app.get_subcommand("plugins"), std::move(plugins));
+  Handler validate = add_validate_verb(app, context);
+  verbs.emplace_back(app.get_subcommand("validate"), std::move(validate));
+  for (auto& verb : add_plugin_verbs(app, context)) verbs.push_back(std::move(verb));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int status = app.exit(e);
+    return status == 0 ? kExitOk : kExitBadInput;
+  }
+  for (auto& [command, handler] : verbs) {
+    if (command->parsed()) return handler();
+  }
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const mthrl::ConfigError& e) {
+    std::fprintf(stderr, "mthrl: config error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const mthrl::PluginError& e) {
+    std::fprintf(stderr, "mthrl: plugin error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "mthrl: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mthrl: error: %s\n", e.what());
+    return kExitFailure;
+  } catch (...) {
+    std::fprintf(stderr, "mthrl: error: unknown exception\n");
+    return kExitFailure;
+  }
+}

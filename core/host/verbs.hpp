@@ -1,0 +1,24 @@
+#pragma once
+// The host's verbs. Each registers a CLI11 subcommand and its handler; handlers run after
+// parsing, report bad input by throwing, and return the exit status.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+#include "host_context.hpp"
+
+namespace mthrl::host {
+
+using Handler = std::function<int()>;
+
+// `mthrl plugins [NAME]`: lists plugins, or shows one plugin's keys.
+Handler add_plugins_verb(CLI::App& app, HostContext& context);
+
+// `mthrl validate FILE [--set KEY=VALUE]... [--resolved OUT]`.
+Handler add_validate_verb(CLI::App& app, HostContext& context);
+
+// One subcommand per PluginCommand of the discovered plugins (e.g. `mthrl highway-replay`); the
+// arguments after the verb are passed through untouched.
+std::vector<std::pair<CLI::App*, Handler>> add_plugin_verbs(CLI::App& app, HostContext& context);
+
+}  // namespace mthrl::host

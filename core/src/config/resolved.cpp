@@ -1,0 +1,59 @@
+#include "mthrl/config/resolved.hpp"
+
+#include "mthrl/io/atomic_file.hpp"
+#include "mthrl/registry.hpp"
+
+namespace mthrl {
+namespace {
+
+const SourceLocation kResolved{"<resolved>", 0, 0};
+
+template <class T>
+ConfigNode list_node(const std::vector<T>& values) {
+  ConfigNode list = ConfigNode::sequence(kResolved);
+  for (const T& v : values) list.push_back(ConfigNode::scalar(format_value(Value(v)), kResolved));
+  return list;
+}
+
+ConfigNode value_node(const KeySpec& spec, const Value& value) {
+  if (const auto* l = std::get_if<std::vector<double>>(&value)) return list_node(*l);
+  if (const auto* l = std::get_if<std::vector<std::int64_t>>(&value)) return list_node(*l);
+  // Free strings are quoted so that "3" or "true" read back as strings.
+  return ConfigNode::scalar(format_value(value), kResolved, spec.type() == KeyType::kString);
+}
+
+// Puts `value` at the dotted `name` below `section`, creating intermediate maps.
+void put(ConfigNode& section, const std::string& name, ConfigNode value) {
+  ConfigNode* node = &section;
+  std::size_t start = 0;
+  for (std::size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', start)) {
+    const std::string part = name.substr(start, dot - start);
+    if (node->find(part) == nullptr) node->set(part, ConfigNode::map(kResolved), kResolved);
+    node = node->find(part);
+    start = dot + 1;
+  }
+  node->set(name.substr(start), std::move(value), kResolved);
+}
+
+}  // namespace
+
+ConfigNode resolved_config(const ExperimentConfig& config, const Registry& registry) {
+  ConfigNode root = ConfigNode::map(kResolved);
+  for (const auto& section : config.sections) {
+    const PluginDescriptor& d = *registry.find(section.kind, section.plugin).descriptor;
+    ConfigNode node = ConfigNode::map(kResolved);
+    node.set("plugin", ConfigNode::scalar(section.plugin, kResolved), kResolved);
+    for (const auto& key : d.keys) {
+      put(node, key.name(), value_node(key, section.settings.values().at(key.name())));
+    }
+    root.set(section.section, std::move(node), kResolved);
+  }
+  return root;
+}
+
+void write_resolved_config(const std::filesystem::path& path, const ExperimentConfig& config,
+                           const Registry& registry) {
+  write_file_atomically(path, resolved_config(config, registry).to_yaml());
+}
+
+}  // namespace mthrl

@@ -1,0 +1,18 @@
+// Out-of-line destructors: they anchor each interface's vtable and type information in
+// libmthrl_core, so the host and every plugin agree on one type identity.
+
+#include "mthrl/env.hpp"
+#include "mthrl/guidance.hpp"
+#include "mthrl/plugin.hpp"
+#include "mthrl/policy.hpp"
+#include "mthrl/safety.hpp"
+
+namespace mthrl {
+
+PluginObject::~PluginObject() = default;
+Env::~Env() = default;
+Policy::~Policy() = default;
+Guidance::~Guidance() = default;
+Safety::~Safety() = default;
+
+}  // namespace mthrl
