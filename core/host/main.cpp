@@ -6,16 +6,39 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
 #include "host_context.hpp"
 #include "mthrl/config/error.hpp"
+#include "mthrl/config/suggest.hpp"
 #include "verbs.hpp"
 
 namespace {
 
 using namespace mthrl::host;
+
+// CLI11 would only say "a subcommand is required" for `mthrl tarin`; name the verb and suggest.
+void reject_unknown_verb(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--plugin-dir") {
+      ++i;
+      continue;
+    }
+    if (arg.starts_with("-")) continue;
+    std::vector<std::string> names;
+    for (const CLI::App* verb : app.get_subcommands([](const CLI::App*) { return true; })) {
+      names.push_back(verb->get_name());
+    }
+    if (std::find(names.begin(), names.end(), arg) == names.end()) {
+      throw std::invalid_argument(
+          fmt::format("unknown command '{}'{}", arg, mthrl::suggestion(arg, names)));
+    }
+    return;
+  }
+}
 
 int run(int argc, char** argv) {
   HostContext context(HostContext::scan_plugin_dirs(argc, argv));
@@ -37,6 +60,7 @@ int run(int argc, char** argv) {
   verbs.emplace_back(app.get_subcommand("validate"), std::move(validate));
   for (auto& verb : add_plugin_verbs(app, context)) verbs.push_back(std::move(verb));
 
+  reject_unknown_verb(app, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -64,6 +64,19 @@ void check_descriptor(const fs::path& file, const PluginDescriptor& d) {
   }
 }
 
+// Boost.DLL wraps dlerror() as "... (dlerror system message: <path>: <reason>): <errno text>";
+// the reason alone is what the user needs (the path is already at the start of the line).
+std::string loader_message(const std::string& text, const fs::path& file) {
+  const std::string marker = "dlerror system message: ";
+  std::size_t start = text.find(marker);
+  std::size_t end = text.rfind("): ");
+  if (start == std::string::npos || end == std::string::npos || end < start) return text;
+  std::string reason = text.substr(start + marker.size(), end - start - marker.size());
+  const std::string prefix = file.string() + ": ";
+  if (reason.starts_with(prefix)) reason.erase(0, prefix.size());
+  return reason;
+}
+
 }  // namespace
 
 PluginError::PluginError(fs::path file, std::string reason)
@@ -121,7 +134,7 @@ void Registry::load(const fs::path& file) {
     plugin->library = std::make_shared<Library>(
         file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
-    throw PluginError(file, fmt::format("cannot load library: {}", e.what()));
+    throw PluginError(file, "cannot load library: " + loader_message(e.what(), file));
   }
   if (!plugin->library->has("mthrl_plugin")) {
     throw PluginError(file, "no plugin descriptor: the library exports no 'mthrl_plugin' "

@@ -59,12 +59,12 @@ using PluginFactory = std::function<std::unique_ptr<PluginObject>(const Settings
 
 struct PluginDescriptor {
   PluginKind kind = PluginKind::kEnv;
-  std::string name;     // unique per kind; what a config's `plugin:` names
-  std::string version;  // the plugin's own version, e.g. "1.0.0"
-  std::string summary;  // one line for `mthrl plugins`
-  std::vector<KeySpec> keys;
-  PluginFactory create;  // receives validated settings; throws ConfigError for semantic errors
-  std::vector<PluginCommand> commands;
+  std::string name{};     // unique per kind; what a config's `plugin:` names
+  std::string version{};  // the plugin's own version, e.g. "1.0.0"
+  std::string summary{};  // one line for `mthrl plugins`
+  std::vector<KeySpec> keys{};
+  PluginFactory create{};  // receives validated settings; throws ConfigError for semantic errors
+  std::vector<PluginCommand> commands{};
 };
 
 // The size and alignment of one type as the plugin's compiler saw it.

@@ -53,7 +53,7 @@ class MTHRL_API Registry {
  public:
   enum class Lifetime { kPinned, kRefCounted };
   struct Options {
-    std::vector<std::filesystem::path> plugin_dirs;  // searched first, in order
+    std::vector<std::filesystem::path> plugin_dirs{};  // searched first, in order
     bool use_environment = true;                      // read MTHRL_PLUGIN_PATH
     bool use_default_dir = true;                      // <exe>/../lib/mthrl/plugins
     Lifetime lifetime = Lifetime::kPinned;
