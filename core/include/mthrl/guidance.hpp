@@ -3,8 +3,23 @@
 // picks a HighAction (a discrete option plus continuous parameters); the guidance plugin turns it
 // into MotionGuidance (path points in the ego's Frenet frame) that the low level tracks, keeps it
 // up to date as the ego moves, and encodes it into the low level's extended state.
+//
+// The cycle, once per high-level step (the paper's Algorithm 1 and Eq. 5):
+//
+//   HighActionSpace space = guidance.action_space(scene);     // bounds at the current state
+//   MotionGuidance g = guidance.build(action, scene);         // Psi(o, a_h)
+//   for each low-level step:
+//     guidance.encode(g, z_tail);                             // z = (s, G_u)
+//     ... env.step(a_l) ...
+//     guidance.update(g, scene);                              // G_u; g.observed = Psi^-1(G_u)
+//
+// Frames. Points are Frenet coordinates relative to the ego: x along the reference lane
+// (g.frame.lane, the ego's lane at build time), y lateral (positive towards higher lane ids, as
+// in scene.hpp), heading relative to the lane's direction. They are fixed in the world: update()
+// only re-expresses them about the ego's new position.
 
 #include <span>
+#include <string>
 #include <vector>
 
 #include "mthrl/plugin.hpp"
@@ -18,9 +33,13 @@ struct HighAction {
   std::vector<double> params;
 };
 
-// The high-level action space at the current state: per option, the bounds of its parameters.
+// The high-level action space at the current state: per option, its name and the bounds of its
+// parameters (low[i] <= params[i] <= high[i]; equal bounds mean the parameter is fixed there).
+// The number of options and of parameters per option never depends on the state, only the bounds
+// do, so a network's output layout is fixed.
 struct HighActionSpace {
   struct Option {
+    std::string name;
     std::vector<double> low;
     std::vector<double> high;
   };
@@ -29,17 +48,27 @@ struct HighActionSpace {
 
 struct PathPoint {
   double x = 0, y = 0;  // ego Frenet frame at the time of the last update
-  double heading = 0;
-  double speed = 0;  // intended speed, where the representation has one
-  double time = 0;   // intended arrival time from the last update, where it has one
+  double heading = 0;   // relative to the reference lane's direction [rad]
+  double speed = 0;     // intended speed [m/s], where the representation has one
+  double time = 0;      // intended arrival time from the last update [s], where it has one
+};
+
+// Where the points of a guidance are expressed: the ego's Frenet coordinates on `lane` at
+// simulated time `time` (of the last build or update).
+struct FrenetOrigin {
+  int lane = 0;
+  double s = 0, r = 0;
+  double time = 0;
 };
 
 struct MotionGuidance {
-  HighAction action;   // what was asked (after any correction)
-  int observed_option = 0;  // relabelled after the ego reaches the target lane
+  HighAction action;    // what was asked (after any clamping or correction)
+  HighAction observed;  // the action that the guidance represents now (Eq. 5: Psi^-1(G_u)); its
+                        // option becomes "keep" once the ego is in the target lane
   int target_lane = 0;
-  PathPoint target;
+  PathPoint target;  // the target point, in the same frame as `points`
   std::vector<PathPoint> points;
+  FrenetOrigin frame;
 };
 
 class MTHRL_API Guidance : public PluginObject {
@@ -47,9 +76,17 @@ class MTHRL_API Guidance : public PluginObject {
   ~Guidance() override;
 
   virtual HighActionSpace action_space(const DrivingScene& scene) const = 0;
+  // Psi: action -> guidance. Each plugin's README documents how it treats an action outside
+  // action_space(scene); a NaN or infinite parameter or an unknown option throws
+  // std::invalid_argument, and no returned path ever holds a NaN.
   virtual MotionGuidance build(const HighAction& action, const DrivingScene& scene) const = 0;
-  // Re-expresses the remaining points in the ego's current frame.
+  // Psi^-1: the action that `guidance` represents from the ego's current position (for safety
+  // correction and relabelling). `guidance` must be up to date (update()d to this scene).
+  virtual HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const = 0;
+  // Re-expresses the remaining points in the ego's current frame and relabels
+  // `guidance.observed` (Eq. 5).
   virtual void update(MotionGuidance& guidance, const DrivingScene& scene) const = 0;
+  // The low level's view of a guidance: a fixed-size vector with every entry in [-1, 1].
   virtual std::size_t encoding_size() const = 0;
   virtual void encode(const MotionGuidance& guidance, std::span<float> out) const = 0;
 };

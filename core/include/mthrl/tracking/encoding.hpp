@@ -1,0 +1,33 @@
+#pragma once
+// The fixed-size normalised view of a guidance for the low level's extended state z = (s, G_u).
+//
+// Layout, for K options and g points:
+//   [0, K)             one-hot of guidance.observed.option
+//   K, K+1, K+2        target x / x_scale, y / y_scale, speed / speed_scale
+//   K+3+3j .. K+5+3j   point j: x / x_scale, y / y_scale, heading / heading_scale, j = 0..g-1
+// Every entry is clipped to [-1, 1]. Once update() has dropped passed points, fewer than g
+// remain; the last one is repeated into the free slots (the path ends there), so the layout never
+// changes during T_h.
+
+#include <span>
+
+#include "mthrl/export.hpp"
+#include "mthrl/guidance.hpp"
+
+namespace mthrl::tracking {
+
+struct EncodingOptions {
+  double x_scale = 100.0;                     // [m]: 4 s of path at 25 m/s
+  double y_scale = 8.0;                       // [m]: two lane widths
+  double heading_scale = 0.7853981633974483;  // [rad]: pi/4
+  double speed_scale = 40.0;                  // [m/s]: highway-env's MAX_SPEED
+};
+
+MTHRL_API std::size_t encoded_size(int option_count, int points);
+
+// Throws std::invalid_argument when out.size() != encoded_size(option_count, points), the
+// guidance has no point, or its observed option is not in [0, option_count).
+MTHRL_API void encode_guidance(const MotionGuidance& guidance, int option_count, int points,
+                               const EncodingOptions& options, std::span<float> out);
+
+}  // namespace mthrl::tracking

@@ -1,0 +1,51 @@
+#include "mthrl/tracking/guidance_keys.hpp"
+
+namespace mthrl::tracking {
+
+std::vector<KeySpec> sampling_keys() {
+  const SamplingOptions d;
+  return {
+      KeySpec::integer("path.points", d.points).in_range(2, 1000).doc("path points g"),
+      KeySpec::real("path.period", d.period).above(0).doc("time between path points [s]"),
+      KeySpec::real("path.min_speed", d.min_speed)
+          .above(0)
+          .doc("points are spaced at max(min_speed, ego speed) * period [m/s]"),
+  };
+}
+
+SamplingOptions read_sampling(const Settings& s) {
+  return {static_cast<int>(s.integer("path.points")), s.real("path.period"),
+          s.real("path.min_speed")};
+}
+
+std::vector<KeySpec> encoding_keys() {
+  const EncodingOptions d;
+  return {
+      KeySpec::real("encoding.x_scale", d.x_scale).above(0).doc("longitudinal scale [m]"),
+      KeySpec::real("encoding.y_scale", d.y_scale).above(0).doc("lateral scale [m]"),
+      KeySpec::real("encoding.heading_scale", d.heading_scale).above(0).doc("heading scale [rad]"),
+      KeySpec::real("encoding.speed_scale", d.speed_scale).above(0).doc("speed scale [m/s]"),
+  };
+}
+
+EncodingOptions read_encoding(const Settings& s) {
+  return {s.real("encoding.x_scale"), s.real("encoding.y_scale"), s.real("encoding.heading_scale"),
+          s.real("encoding.speed_scale")};
+}
+
+std::vector<KeySpec> distance_bound_keys() {
+  const DistanceBoundsOptions d;
+  return {
+      KeySpec::real("bounds.min_turning_radius", d.min_turning_radius)
+          .above(0)
+          .doc("R0: x_min >= sqrt|4 R0 r_c - r_c^2| [m]"),
+      KeySpec::real("bounds.braking", d.braking).above(0).doc("b: x_min >= v^2 / (2 b) [m/s^2]"),
+      KeySpec::real("bounds.floor", d.floor).above(0).doc("x_min >= floor [m]"),
+  };
+}
+
+DistanceBoundsOptions read_distance_bounds(const Settings& s) {
+  return {s.real("bounds.min_turning_radius"), s.real("bounds.braking"), s.real("bounds.floor")};
+}
+
+}  // namespace mthrl::tracking

@@ -1,0 +1,40 @@
+#pragma once
+// The hybrid motion guidance of the paper (Eq. 15 and Sec. IV-A): option o in {-w, 0, +w}
+// (left, keep, right: the target lane), parameter a_h = the longitudinal distance of the target
+// point, whose lateral coordinate is the target-lane centre. The path from the ego to it is the
+// quintic BVP of quintic_bvp.hpp, sampled into g points.
+
+#include "mthrl/plugin.hpp"
+#include "mthrl/tracking/distance_bounds.hpp"
+#include "mthrl/tracking/path_guidance_base.hpp"
+#include "quintic_bvp.hpp"
+
+namespace mthrl::hybrid_quintic {
+
+struct Options {
+  tracking::SamplingOptions sampling;
+  tracking::EncodingOptions encoding;
+  tracking::DistanceBoundsOptions bounds;
+  BvpOptions bvp;
+};
+
+class HybridQuinticGuidance final : public tracking::PathGuidanceBase {
+ public:
+  explicit HybridQuinticGuidance(const Options& options);
+
+  // Per option, a_h in distance_bounds(r_c, v) for that option's target lane.
+  HighActionSpace action_space(const DrivingScene& scene) const override;
+  // Clamps a_h into the bounds and an option beyond the road edge to "keep" (recorded in
+  // guidance.action); throws std::invalid_argument for NaN/inf a_h or an unknown option.
+  MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
+  // (lane option from the ego's lane to the target lane, max(0, target.x)).
+  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const override;
+
+ private:
+  Options options_;
+};
+
+// The plugin's descriptor (hybrid_quintic.cpp).
+const PluginDescriptor& describe();
+
+}  // namespace mthrl::hybrid_quintic

@@ -1,0 +1,133 @@
+#include "quintic_bvp.hpp"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mthrl::hybrid_quintic {
+
+bool BvpOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* field, double value, const char* limit) {
+    *error = std::string(field) + " = " + std::to_string(value) + ", must be " + limit;
+    return false;
+  };
+  if (!(boundary_weight > 0)) return fail("boundary_weight", boundary_weight, "> 0");
+  if (!(length_weight > 0)) return fail("length_weight", length_weight, "> 0");
+  if (!(curvature_weight >= 0)) return fail("curvature_weight", curvature_weight, ">= 0");
+  if (!(min_turning_radius > 0)) return fail("min_turning_radius", min_turning_radius, "> 0");
+  if (curvature_samples < 1) return fail("curvature_samples", curvature_samples, ">= 1");
+  if (!(min_length > 0)) return fail("min_length", min_length, "> 0");
+  if (max_iterations < 1) return fail("max_iterations", max_iterations, ">= 1");
+  return true;
+}
+
+namespace {
+
+// The six boundary conditions in u-form, scaled to metres.
+struct BoundaryCost {
+  tracking::QuinticConditions c;
+  double weight;
+
+  template <class T>
+  bool operator()(const T* a, const T* length, T* r) const {
+    const T& l = length[0];
+    const T zero(0.0), one(1.0);
+    r[0] = tracking::quintic_u0(a, zero) - c.start.y;
+    r[1] = tracking::quintic_u1(a, zero) - l * c.start.slope;
+    r[2] = tracking::quintic_u2(a, zero) - l * l * c.start.second;
+    r[3] = tracking::quintic_u0(a, one) - c.end.y;
+    r[4] = tracking::quintic_u1(a, one) - l * c.end.slope;
+    r[5] = tracking::quintic_u2(a, one) - l * l * c.end.second;
+    for (int i = 0; i < 6; ++i) r[i] *= weight;
+    return true;
+  }
+};
+
+struct LengthCost {
+  double requested;
+  double weight;
+
+  template <class T>
+  bool operator()(const T* length, T* r) const {
+    r[0] = weight * (length[0] - requested);
+    return true;
+  }
+};
+
+// Hinge on the excess of |kappa| over 1 / R0 at one u, made dimensionless by R0.
+struct CurvatureCost {
+  double u;
+  double radius;
+  double weight;
+
+  template <class T>
+  bool operator()(const T* a, const T* length, T* r) const {
+    const T& l = length[0];
+    const T uu(u);
+    const T slope = tracking::quintic_u1(a, uu) / l;
+    const T second = tracking::quintic_u2(a, uu) / (l * l);
+    const T kappa = second / pow(1.0 + slope * slope, 1.5);
+    const T excess = abs(kappa) - 1.0 / radius;
+    r[0] = excess > T(0.0) ? weight * radius * excess : T(0.0);
+    return true;
+  }
+};
+
+}  // namespace
+
+BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
+                            const BvpOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument("BvpOptions: " + error);
+  // The closed form checks the conditions for finiteness and a positive length.
+  tracking::solve_quintic(conditions);
+
+  double a[6] = {0, 0, 0, 0, 0, 0};
+  double length = std::max(conditions.length, options.min_length);
+
+  ceres::Problem problem;
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoundaryCost, 6, 6, 1>(
+                               new BoundaryCost{conditions, options.boundary_weight}),
+                           nullptr, a, &length);
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LengthCost, 1, 1>(
+                               new LengthCost{length, options.length_weight}),
+                           nullptr, &length);
+  if (options.curvature_weight > 0) {
+    for (int i = 0; i <= options.curvature_samples; ++i) {
+      const double u = static_cast<double>(i) / options.curvature_samples;
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<CurvatureCost, 1, 6, 1>(
+              new CurvatureCost{u, options.min_turning_radius, options.curvature_weight}),
+          nullptr, a, &length);
+    }
+    problem.SetParameterLowerBound(&length, 0, options.min_length);
+  } else {
+    problem.SetParameterBlockConstant(&length);
+  }
+
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.max_num_iterations = options.max_iterations;
+  solver.function_tolerance = 1e-16;
+  solver.gradient_tolerance = 1e-16;
+  solver.parameter_tolerance = 1e-14;
+  solver.logging_type = ceres::SILENT;
+  solver.num_threads = 1;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+
+  bool finite = std::isfinite(length) && length > 0;
+  for (double v : a) finite = finite && std::isfinite(v);
+  if (!summary.IsSolutionUsable() || !finite) {
+    throw std::runtime_error("quintic BVP: no usable solution: " + summary.message);
+  }
+  BvpResult result;
+  result.path.length = length;
+  for (int i = 0; i < 6; ++i) result.path.a[i] = a[i];
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.final_cost = summary.final_cost;
+  return result;
+}
+
+}  // namespace mthrl::hybrid_quintic

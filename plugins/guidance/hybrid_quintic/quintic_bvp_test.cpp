@@ -1,0 +1,107 @@
+#include "quintic_bvp.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "mthrl/tracking/quintic.hpp"
+
+namespace mthrl::hybrid_quintic {
+namespace {
+
+using tracking::Quintic;
+using tracking::QuinticConditions;
+using tracking::solve_quintic;
+
+// Conditions that exercise every coefficient: a tilted start, a curved start and a sloped end.
+const QuinticConditions kCases[] = {
+    {80.0, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}},
+    {100.0, {0.0, std::tan(0.05), 0.0}, {-4.0, 0.0, 0.0}},
+    {12.0, {0.3, -0.1, 0.01}, {1.5, 0.02, -0.003}},
+    {250.0, {0.0, 0.02, 0.0}, {0.4, 0.0, 0.0}},
+};
+
+void expect_conditions(const Quintic& q, const QuinticConditions& c, double tol) {
+  EXPECT_NEAR(q.y(0), c.start.y, tol);
+  EXPECT_NEAR(q.slope(0), c.start.slope, tol);
+  EXPECT_NEAR(q.second(0), c.start.second, tol);
+  EXPECT_NEAR(q.y(c.length), c.end.y, tol);
+  EXPECT_NEAR(q.slope(c.length), c.end.slope, tol);
+  EXPECT_NEAR(q.second(c.length), c.end.second, tol);
+}
+
+double max_abs_curvature(const Quintic& q) {
+  double worst = 0;
+  for (int i = 0; i <= 1000; ++i)
+    worst = std::max(worst, std::abs(q.curvature(q.length * i / 1000.0)));
+  return worst;
+}
+
+TEST(ClosedForm, MeetsBoundaryConditionsTo1e9) {
+  for (const QuinticConditions& c : kCases) expect_conditions(solve_quintic(c), c, 1e-9);
+}
+
+TEST(ClosedForm, RejectsNonFiniteOrEmptyConditions) {
+  QuinticConditions c = kCases[0];
+  c.end.y = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(solve_quintic(c), std::invalid_argument);
+  c = kCases[0];
+  c.length = 0;
+  EXPECT_THROW(solve_quintic(c), std::invalid_argument);
+}
+
+TEST(CeresBvp, MatchesClosedFormWithoutCurvatureResiduals) {
+  BvpOptions options;
+  options.curvature_weight = 0;
+  for (const QuinticConditions& c : kCases) {
+    const BvpResult r = solve_quintic_bvp(c, options);
+    const Quintic oracle = solve_quintic(c);
+    EXPECT_EQ(r.path.length, c.length);
+    for (int m = 0; m < 6; ++m) EXPECT_NEAR(r.path.a[m], oracle.a[m], 1e-9) << "a" << m;
+    for (int i = 0; i <= 50; ++i) {
+      const double x = c.length * i / 50.0;
+      EXPECT_NEAR(r.path.y(x), oracle.y(x), 1e-9);
+    }
+    expect_conditions(r.path, c, 1e-9);
+  }
+}
+
+TEST(CeresBvp, InactiveCurvatureBoundChangesNothing) {
+  // A highway lane change: |kappa| stays far below 1 / R0 = 0.2.
+  const QuinticConditions c = kCases[1];
+  const BvpResult r = solve_quintic_bvp(c, BvpOptions{});
+  const Quintic oracle = solve_quintic(c);
+  ASSERT_LT(max_abs_curvature(oracle), 0.01);
+  EXPECT_NEAR(r.path.length, c.length, 1e-9);
+  for (int m = 0; m < 6; ++m) EXPECT_NEAR(r.path.a[m], oracle.a[m], 1e-9);
+}
+
+TEST(CeresBvp, ActiveCurvatureBoundLengthensTheManoeuvre) {
+  // A 4 m lane change in 8 m: the closed form turns much tighter than R0 = 5 m allows.
+  const QuinticConditions c{8.0, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}};
+  const Quintic oracle = solve_quintic(c);
+  ASSERT_GT(max_abs_curvature(oracle), 0.3);
+
+  const BvpResult r = solve_quintic_bvp(c, BvpOptions{});
+  EXPECT_GT(r.path.length, 9.0);
+  EXPECT_LT(max_abs_curvature(r.path), 0.2 * 1.1);
+  QuinticConditions at_solution = c;
+  at_solution.length = r.path.length;
+  expect_conditions(r.path, at_solution, 1e-4);
+}
+
+TEST(CeresBvp, RejectsBadOptionsNamingTheField) {
+  BvpOptions options;
+  options.curvature_samples = 0;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("curvature_samples"), std::string::npos) << error;
+  EXPECT_THROW(solve_quintic_bvp(kCases[0], options), std::invalid_argument);
+  QuinticConditions c = kCases[0];
+  c.start.slope = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(solve_quintic_bvp(c, BvpOptions{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mthrl::hybrid_quintic
