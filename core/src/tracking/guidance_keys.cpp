@@ -2,30 +2,25 @@
 
 namespace mthrl::tracking {
 
-std::vector<KeySpec> sampling_keys() {
+std::vector<KeySpec> path_keys() {
   const SamplingOptions d;
+  const EncodingOptions e;
   return {
       KeySpec::integer("path.points", d.points).in_range(2, 1000).doc("path points g"),
       KeySpec::real("path.period", d.period).above(0).doc("time between path points [s]"),
       KeySpec::real("path.min_speed", d.min_speed)
           .above(0)
           .doc("points are spaced at max(min_speed, ego speed) * period [m/s]"),
+      KeySpec::real("encoding.x_scale", e.x_scale).above(0).doc("longitudinal scale [m]"),
+      KeySpec::real("encoding.y_scale", e.y_scale).above(0).doc("lateral scale [m]"),
+      KeySpec::real("encoding.heading_scale", e.heading_scale).above(0).doc("heading scale [rad]"),
+      KeySpec::real("encoding.speed_scale", e.speed_scale).above(0).doc("speed scale [m/s]"),
   };
 }
 
 SamplingOptions read_sampling(const Settings& s) {
   return {static_cast<int>(s.integer("path.points")), s.real("path.period"),
           s.real("path.min_speed")};
-}
-
-std::vector<KeySpec> encoding_keys() {
-  const EncodingOptions d;
-  return {
-      KeySpec::real("encoding.x_scale", d.x_scale).above(0).doc("longitudinal scale [m]"),
-      KeySpec::real("encoding.y_scale", d.y_scale).above(0).doc("lateral scale [m]"),
-      KeySpec::real("encoding.heading_scale", d.heading_scale).above(0).doc("heading scale [rad]"),
-      KeySpec::real("encoding.speed_scale", d.speed_scale).above(0).doc("speed scale [m/s]"),
-  };
 }
 
 EncodingOptions read_encoding(const Settings& s) {
@@ -46,6 +41,10 @@ std::vector<KeySpec> distance_bound_keys() {
 
 DistanceBoundsOptions read_distance_bounds(const Settings& s) {
   return {s.real("bounds.min_turning_radius"), s.real("bounds.braking"), s.real("bounds.floor")};
+}
+
+void append_keys(std::vector<KeySpec>& keys, std::vector<KeySpec> more) {
+  for (KeySpec& k : more) keys.push_back(std::move(k));
 }
 
 }  // namespace mthrl::tracking

@@ -29,10 +29,8 @@ std::vector<KeySpec> keys() {
           .in_range(1, 10000)
           .doc("Ceres iterations at most"),
   };
-  for (auto* more :
-       {&tracking::sampling_keys, &tracking::encoding_keys, &tracking::distance_bound_keys}) {
-    for (KeySpec& spec : (*more)()) k.push_back(std::move(spec));
-  }
+  tracking::append_keys(k, tracking::path_keys());
+  tracking::append_keys(k, tracking::distance_bound_keys());
   return k;
 }
 

@@ -19,13 +19,15 @@
 
 namespace mthrl::tracking {
 
-MTHRL_API std::vector<KeySpec> sampling_keys();
+// The path.* and encoding.* keys, which every PathGuidanceBase plugin takes.
+MTHRL_API std::vector<KeySpec> path_keys();
 MTHRL_API SamplingOptions read_sampling(const Settings& settings);
-
-MTHRL_API std::vector<KeySpec> encoding_keys();
 MTHRL_API EncodingOptions read_encoding(const Settings& settings);
 
 MTHRL_API std::vector<KeySpec> distance_bound_keys();
 MTHRL_API DistanceBoundsOptions read_distance_bounds(const Settings& settings);
+
+// Appends `more` to `keys`.
+MTHRL_API void append_keys(std::vector<KeySpec>& keys, std::vector<KeySpec> more);
 
 }  // namespace mthrl::tracking

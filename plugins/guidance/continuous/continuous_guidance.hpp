@@ -1,0 +1,38 @@
+#pragma once
+// Purely continuous motion guidance (the Skill-Critic baseline's high level): one option whose
+// parameters are the target point (x_g, y_g) in the ego's Frenet frame; the path to it is the
+// closed-form quintic arriving parallel to the lane.
+
+#include "mthrl/plugin.hpp"
+#include "mthrl/tracking/distance_bounds.hpp"
+#include "mthrl/tracking/path_guidance_base.hpp"
+
+namespace mthrl::continuous {
+
+struct Options {
+  tracking::SamplingOptions sampling;
+  tracking::EncodingOptions encoding;
+  tracking::DistanceBoundsOptions bounds;
+};
+
+class ContinuousGuidance final : public tracking::PathGuidanceBase {
+ public:
+  explicit ContinuousGuidance(const Options& options);
+
+  // One option, "target": x_g in distance_bounds(lane width, v); y_g between the centres of the
+  // lanes left and right of the ego's (its own lane's centre at a road edge).
+  HighActionSpace action_space(const DrivingScene& scene) const override;
+  // Clamps (x_g, y_g) into the bounds; throws std::invalid_argument for NaN/inf parameters.
+  // The target lane is the lane whose centre is nearest the target point.
+  MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
+  // (0, (max(0, target.x), target.y)) in the current frame.
+  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const override;
+
+ private:
+  Options options_;
+};
+
+// The plugin's descriptor (continuous.cpp).
+const PluginDescriptor& describe();
+
+}  // namespace mthrl::continuous

@@ -1,0 +1,88 @@
+#include "discrete_guidance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mthrl/tracking/action_check.hpp"
+#include "mthrl/tracking/ego_frame.hpp"
+#include "mthrl/tracking/lane_options.hpp"
+
+namespace mthrl::discrete {
+
+namespace {
+
+const char* const kSpeedNames[] = {"slower", "keep", "faster"};
+constexpr int kKeepSpeed = 1;
+
+}  // namespace
+
+DiscreteGuidance::DiscreteGuidance(const Options& options)
+    : PathGuidanceBase(tracking::kLaneOptionCount * (options.speed_options ? 3 : 1),
+                       options.sampling, options.encoding),
+      options_(options) {
+  if (!std::is_sorted(options_.target_speeds.begin(), options_.target_speeds.end())) {
+    throw std::invalid_argument("discrete: target_speeds must be ascending");
+  }
+}
+
+int DiscreteGuidance::nearest_level(double speed) const {
+  const std::vector<double>& levels = options_.target_speeds;
+  int best = 0;
+  for (int i = 1; i < static_cast<int>(levels.size()); ++i) {
+    if (std::abs(levels[i] - speed) < std::abs(levels[best] - speed)) best = i;
+  }
+  return best;
+}
+
+HighActionSpace DiscreteGuidance::action_space(const DrivingScene&) const {
+  HighActionSpace space;
+  for (int lateral = 0; lateral < tracking::kLaneOptionCount; ++lateral) {
+    for (int speed = 0; speed < speed_count(); ++speed) {
+      std::string name = tracking::lane_option_name(lateral);
+      if (options_.speed_options) name += std::string("/") + kSpeedNames[speed];
+      space.options.push_back({name, {}, {}});
+    }
+  }
+  return space;
+}
+
+MotionGuidance DiscreteGuidance::build(const HighAction& action, const DrivingScene& scene) const {
+  tracking::clamp_action(action, action_space(scene));
+  const VehicleState& ego = scene.ego();
+  const int lateral = action.option / speed_count();
+  const int speed = options_.speed_options ? action.option % speed_count() : kKeepSpeed;
+  const int lane = tracking::target_lane(ego.lane, lateral, scene.lane_count());
+  const int keep_level = nearest_level(ego.speed);
+  const int level = std::clamp(keep_level + speed - kKeepSpeed, 0,
+                               static_cast<int>(options_.target_speeds.size()) - 1);
+
+  const FrenetOrigin origin = tracking::ego_origin(scene, ego.lane);
+  const double distance = std::max(
+      options_.min_distance,
+      options_.lane_change_time * std::max(options_.sampling.min_speed, std::abs(ego.speed)));
+  const tracking::Quintic path = tracking::solve_quintic(
+      tracking::target_conditions(tracking::ego_heading_in_lane(scene, ego.lane), distance,
+                                  tracking::lane_centre_offset(scene, origin, lane)));
+
+  MotionGuidance g = tracking::make_path_guidance(path, origin, lane, ego.speed, options_.sampling);
+  const double target_speed = options_.target_speeds[level];
+  g.target.speed = target_speed;
+  for (PathPoint& p : g.points) p.speed = target_speed;
+  g.action = inverse(g, scene);
+  g.observed = g.action;
+  return g;
+}
+
+HighAction DiscreteGuidance::inverse(const MotionGuidance& guidance,
+                                     const DrivingScene& scene) const {
+  const VehicleState& ego = scene.ego();
+  const int lateral = tracking::lane_option(ego.lane, guidance.target_lane);
+  if (!options_.speed_options) return {lateral, {}};
+  const int step =
+      std::clamp(nearest_level(guidance.target.speed) - nearest_level(ego.speed), -1, 1);
+  return {lateral * speed_count() + kKeepSpeed + step, {}};
+}
+
+}  // namespace mthrl::discrete

@@ -1,0 +1,50 @@
+#pragma once
+// Discrete behaviours (the high level of Gen-H-RL, Class-HRL and MHRL-I): {left, keep, right},
+// optionally times {slower, keep, faster}. Each is a lane-change path of fixed shape, the
+// closed-form quintic to the target-lane centre over lane_change_time seconds of travel, and a
+// target speed from a ladder of levels (highway-env's [20, 25, 30] m/s by default).
+//
+// Option k = lateral * S + speed, S = 3 with speed options (speed 0 slower, 1 keep, 2 faster),
+// else S = 1 (speed always keep). The "keep" level is the one nearest the ego's speed; slower
+// and faster are the levels below and above it, clamped at the ends of the ladder.
+
+#include <vector>
+
+#include "mthrl/plugin.hpp"
+#include "mthrl/tracking/path_guidance_base.hpp"
+
+namespace mthrl::discrete {
+
+struct Options {
+  tracking::SamplingOptions sampling;
+  tracking::EncodingOptions encoding;
+  bool speed_options = false;
+  std::vector<double> target_speeds = {20.0, 25.0, 30.0};  // ascending [m/s]
+  double lane_change_time = 3.0;  // the path reaches the target lane after this long [s]
+  double min_distance = 5.0;      // ... and never in less than this distance [m]
+};
+
+class DiscreteGuidance final : public tracking::PathGuidanceBase {
+ public:
+  explicit DiscreteGuidance(const Options& options);
+
+  // 3 or 9 options without parameters.
+  HighActionSpace action_space(const DrivingScene& scene) const override;
+  // A lane beyond the road edge means keep, a level beyond the ladder's end means keep (both
+  // recorded in guidance.action); an unknown option or any parameter throws
+  // std::invalid_argument. Every point's speed is the target speed.
+  MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
+  // The lateral option from the ego's lane to the target lane; the speed option from the level
+  // nearest the ego's speed to the target level (keep once the ego has reached it).
+  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const override;
+
+ private:
+  int speed_count() const { return options_.speed_options ? 3 : 1; }
+  int nearest_level(double speed) const;
+  Options options_;
+};
+
+// The plugin's descriptor (discrete.cpp).
+const PluginDescriptor& describe();
+
+}  // namespace mthrl::discrete
