@@ -52,7 +52,6 @@ function(mthrl_add_test NAME)
   target_compile_definitions(${NAME} PRIVATE MTHRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MTHRL_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  add_dependencies(${NAME} mthrl_plugins)
   gtest_discover_tests(${NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -4,22 +4,27 @@
 
 namespace mthrl::host {
 
-std::vector<std::filesystem::path> HostContext::scan_plugin_dirs(int argc, char** argv) {
+PluginSearch PluginSearch::scan(int argc, char** argv) {
   constexpr std::string_view kFlag = "--plugin-dir";
-  std::vector<std::filesystem::path> dirs;
+  PluginSearch search;
   for (int i = 1; i < argc; ++i) {
     std::string_view arg = argv[i];
-    if (arg == "--") break;
+    // Global options come before the verb; what follows belongs to the verb.
+    if (!arg.starts_with("-")) break;
     if (arg == kFlag && i + 1 < argc) {
-      dirs.emplace_back(argv[++i]);
+      search.dirs.emplace_back(argv[++i]);
     } else if (arg.starts_with(kFlag) && arg.size() > kFlag.size() && arg[kFlag.size()] == '=') {
-      dirs.emplace_back(std::string(arg.substr(kFlag.size() + 1)));
+      search.dirs.emplace_back(std::string(arg.substr(kFlag.size() + 1)));
+    } else if (arg == "--no-default-plugins") {
+      search.only_given_dirs = true;
     }
   }
-  return dirs;
+  return search;
 }
 
-HostContext::HostContext(std::vector<std::filesystem::path> dirs)
-    : plugin_dirs(dirs), registry(Registry::Options{.plugin_dirs = std::move(dirs)}) {}
+HostContext::HostContext(const PluginSearch& search)
+    : registry(Registry::Options{.plugin_dirs = search.dirs,
+                                 .use_environment = !search.only_given_dirs,
+                                 .use_default_dir = !search.only_given_dirs}) {}
 
 }  // namespace mthrl::host

@@ -15,16 +15,20 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;  // the job itself failed
 inline constexpr int kExitBadInput = 2;  // bad usage, config or plugin: nothing was run
 
-struct HostContext {
-  std::vector<std::filesystem::path> plugin_dirs;  // from --plugin-dir, in order
-  Registry registry;
+// Where to look for plugins, as given on the command line.
+struct PluginSearch {
+  std::vector<std::filesystem::path> dirs;  // from --plugin-dir, in order
+  bool only_given_dirs = false;             // --no-default-plugins
 
-  // Collects every `--plugin-dir DIR` / `--plugin-dir=DIR` from argv (they may appear before or
-  // after the verb), so that plugins can be discovered before the rest of the command line is
+  // Collects every `--plugin-dir DIR` / `--plugin-dir=DIR` and `--no-default-plugins` from argv
+  // (before the verb), so that plugins can be discovered before the rest of the command line is
   // parsed: plugin-contributed verbs are only known after discovery.
-  static std::vector<std::filesystem::path> scan_plugin_dirs(int argc, char** argv);
+  static PluginSearch scan(int argc, char** argv);
+};
 
-  explicit HostContext(std::vector<std::filesystem::path> dirs);
+struct HostContext {
+  explicit HostContext(const PluginSearch& search);
+  Registry registry;
 };
 
 }  // namespace mthrl::host

@@ -41,16 +41,21 @@ void reject_unknown_verb(const CLI::App& app, int argc, char** argv) {
 }
 
 int run(int argc, char** argv) {
-  HostContext context(HostContext::scan_plugin_dirs(argc, argv));
+  HostContext context(PluginSearch::scan(argc, argv));
 
   CLI::App app{"mthrl: multi-timescale hierarchical RL for autonomous driving", "mthrl"};
   app.set_version_flag("--version", "mthrl " MTHRL_VERSION);
   app.require_subcommand(1);
-  std::vector<std::string> ignored_dirs;  // collected by scan_plugin_dirs already
-  app.add_option("--plugin-dir", ignored_dirs,
+  // Both are read by PluginSearch::scan before parsing; declared here for --help and validation.
+  std::vector<std::string> scanned_dirs;
+  app.add_option("--plugin-dir", scanned_dirs,
                  "Search this directory for plugins first (repeatable); then MTHRL_PLUGIN_PATH, "
                  "then <bin>/../lib/mthrl/plugins")
       ->type_name("DIR");
+  bool scanned_only_given = false;
+  app.add_flag("--no-default-plugins", scanned_only_given,
+               "Search only the --plugin-dir directories (not MTHRL_PLUGIN_PATH, not the "
+               "bundled plugins)");
 
   context.registry.discover();
   std::vector<std::pair<CLI::App*, Handler>> verbs;

@@ -16,11 +16,12 @@ inline std::filesystem::path fixture_dir(const std::string& name) {
   return binary_dir() / "tests" / "fixtures" / name;
 }
 
-// A fresh, empty directory for the running test, below the system temp directory.
-inline std::filesystem::path scratch_dir() {
+// A fresh, empty directory for the running test, below the system temp directory; `purpose`
+// tells apart several directories of one test.
+inline std::filesystem::path scratch_dir(const std::string& purpose = "files") {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::filesystem::path dir = std::filesystem::temp_directory_path() / "mthrl_tests" /
-                              (std::string(info->test_suite_name()) + "." + info->name());
+                              (std::string(info->test_suite_name()) + "." + info->name()) / purpose;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

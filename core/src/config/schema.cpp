@@ -139,7 +139,8 @@ struct Walk {
         std::string problem = spec->check(parsed);
         if (!problem.empty()) throw ConfigError(value.where(), path, problem);
         settings.put(name, std::move(parsed), value.where(), true);
-      } else if (is_prefix(name) && value.is_map()) {
+      } else if (is_prefix(name)) {
+        if (!value.is_map()) type_error(value, path, "a map");
         visit(value, name);
       } else {
         throw ConfigError(map.key_where(key), path,

@@ -35,7 +35,9 @@ ConfigNode convert(const YAML::Node& node, const std::string& origin) {
                             "duplicate key (first written at " + map.key_where(key).to_string() +
                                 ")");
         }
-        map.set(key, convert(entry.second, origin), key_where);
+        // yaml-cpp places an empty value at the next token; the key is where the user looks.
+        map.set(key, entry.second.IsNull() ? ConfigNode::null(key_where) : convert(entry.second, origin),
+                key_where);
       }
       return map;
     }

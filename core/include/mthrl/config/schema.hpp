@@ -33,7 +33,7 @@ struct SectionConfig {
 
 // A validated experiment: one entry per section present, in the order env, guidance, high, low,
 // safety.
-struct ExperimentConfig {
+struct MTHRL_API ExperimentConfig {
   std::vector<SectionConfig> sections;
   const SectionConfig* find(const std::string& section) const;
 };

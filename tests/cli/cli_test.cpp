@@ -1,0 +1,195 @@
+// Smoke tests of the host binary: each verb, each bad plugin, each bad config. Every failure
+// must be exactly one line on stderr with exit status 2, never a crash or a stack trace.
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "support/test_paths.hpp"
+
+namespace mthrl {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using testing::fixture_dir;
+
+struct HostRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string quote(const std::string& arg) {
+  std::string quoted = "'";
+  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// Runs `mthrl ARGS...` with only the given plugin directory (no MTHRL_PLUGIN_PATH).
+HostRun run_host(const std::vector<std::string>& args) {
+  auto dir = testing::scratch_dir("host-output");
+  std::string command = "env -u MTHRL_PLUGIN_PATH " + quote(testing::host_binary().string());
+  for (const auto& arg : args) command += " " + quote(arg);
+  command += fmt::format(" >{} 2>{}", quote((dir / "out").string()), quote((dir / "err").string()));
+  int raw = std::system(command.c_str());
+  HostRun run;
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  run.out = read(dir / "out");
+  run.err = read(dir / "err");
+  return run;
+}
+
+// The plugin-dir arguments for one fixture case.
+std::vector<std::string> with(const std::string& fixture, std::vector<std::string> args) {
+  args.insert(args.begin(), {"--no-default-plugins", "--plugin-dir", fixture_dir(fixture).string()});
+  return args;
+}
+
+int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+TEST(Cli, PluginsListsKindNameVersionSummary) {
+  HostRun run = run_host(with("good", {"plugins"}));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("KIND"));
+  EXPECT_THAT(run.out, ::testing::ContainsRegex("policy +fixture +1\\.2\\.3 +test fixture: outputs "
+                                                "a constant"));
+}
+
+TEST(Cli, PluginsNameShowsEveryKey) {
+  HostRun run = run_host(with("good", {"plugins", "fixture"}));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("value  (real, default 0.5, [-1, 1])"));
+  EXPECT_THAT(run.out, HasSubstr("the constant output"));
+  EXPECT_THAT(run.out, HasSubstr("widths  (list of int, default [256, 128], [1, inf))"));
+  EXPECT_THAT(run.out, HasSubstr("mode  (choice, default fast, one of {fast, exact})"));
+  EXPECT_THAT(run.out, HasSubstr("reward.speed  (real, default 0.4, (0, inf))"));
+  EXPECT_THAT(run.out, HasSubstr("command: mthrl fixture-echo"));
+}
+
+TEST(Cli, PluginsUnknownNameSuggests) {
+  HostRun run = run_host(with("good", {"plugins", "fixtrue"}));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "mthrl: no plugin named 'fixtrue'; did you mean 'fixture'?\n");
+}
+
+TEST(Cli, EachBadPluginIsOneLineNamingTheFileWithStatus2) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"no_descriptor", "mthrl_policy_nodescriptor.so: no plugin descriptor"},
+      {"wrong_abi", "mthrl_policy_wrongabi.so: incompatible build: plugin ABI version"},
+      {"wrong_size", "mthrl_policy_wrongsize.so: incompatible build: sizeof(std::string) is 8"},
+      {"wrong_alignment", "mthrl_policy_wrongalign.so: incompatible build: "},
+      {"duplicate", "mthrl_policy_fixture_b.so: duplicate policy plugin 'fixture'"},
+      {"load_failure", "mthrl_policy_unloadable.so: cannot load library: undefined symbol"}};
+  for (const auto& [fixture, expected] : cases) {
+    HostRun run = run_host(with(fixture, {"plugins"}));
+    EXPECT_EQ(run.status, 2) << fixture;
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_THAT(run.err, StartsWith("mthrl: plugin error: " + fixture_dir(fixture).string()));
+    EXPECT_THAT(run.err, HasSubstr(expected));
+    EXPECT_EQ(run.out, "") << fixture;
+  }
+}
+
+TEST(Cli, AThrowingFactoryFailsValidateWithOneLine) {
+  auto dir = testing::scratch_dir();
+  auto file = testing::write_file(dir / "c.yaml", "high:\n  plugin: throws\n");
+  HostRun run = run_host(with("throwing_factory", {"validate", file.string()}));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "mthrl: plugin error: " +
+                         (fixture_dir("throwing_factory") / "mthrl_policy_throws.so").string() +
+                         ": policy plugin 'throws' failed to create: deliberate failure in the "
+                         "factory\n");
+}
+
+TEST(Cli, ValidateAcceptsAGoodConfigWithOverrides) {
+  auto dir = testing::scratch_dir();
+  auto file = testing::write_file(dir / "c.yaml", "high:\n  plugin: fixture\n");
+  HostRun run = run_host(with("good", {"validate", file.string(), "--set", "high.lanes=4"}));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, file.string() + ": OK (high: fixture)\n");
+}
+
+TEST(Cli, ValidateReportsFileLineColumnKeyAndSuggestion) {
+  auto dir = testing::scratch_dir();
+  auto file = testing::write_file(dir / "c.yaml", "high:\n  plugin: fixture\n  lnaes: 4\n");
+  HostRun run = run_host(with("good", {"validate", file.string()}));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "mthrl: config error: " + file.string() +
+                         ":3:3: high.lnaes: unknown key for policy plugin 'fixture'; did you mean "
+                         "'lanes'?\n");
+}
+
+TEST(Cli, ValidateReportsABadOverride) {
+  auto dir = testing::scratch_dir();
+  auto file = testing::write_file(dir / "c.yaml", "high:\n  plugin: fixture\n");
+  HostRun run = run_host(with("good", {"validate", file.string(), "--set", "high.value=7"}));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "mthrl: config error: --set:1:12: high.value: must be <= 1, got 7\n");
+}
+
+TEST(Cli, ValidateWritesAndPrintsTheResolvedConfig) {
+  auto dir = testing::scratch_dir();
+  auto file = testing::write_file(dir / "c.yaml", "low:\n  plugin: fixture\n  lanes: 2\n");
+  HostRun run = run_host(
+      with("good", {"validate", file.string(), "--print", "--resolved", (dir / "r.yaml").string()}));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("lanes: 2"));
+  EXPECT_THAT(run.out, HasSubstr("collision: -1"));
+  EXPECT_EQ(read(dir / "r.yaml"), run.out);
+}
+
+TEST(Cli, ValidateMissingFile) {
+  HostRun run = run_host(with("good", {"validate", "/no/such.yaml"}));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "mthrl: config error: /no/such.yaml: cannot read config file "
+                     "'/no/such.yaml': no such file\n");
+}
+
+TEST(Cli, PluginCommandsReceiveTheirArguments) {
+  HostRun run = run_host(with("good", {"fixture-echo", "--x", "1", "--help"}));
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "echo:--x|1|--help\n");
+}
+
+TEST(Cli, APluginCommandFailureIsOneLine) {
+  HostRun run = run_host(with("good", {"fixture-echo", "--fail"}));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "mthrl: fixture-echo: asked to fail\n");
+}
+
+TEST(Cli, UnknownCommandSuggests) {
+  HostRun run = run_host(with("good", {"valdiate", "x.yaml"}));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "mthrl: unknown command 'valdiate'; did you mean 'validate'?\n");
+}
+
+TEST(Cli, NoCommandIsAUsageError) {
+  HostRun run = run_host(with("good", {}));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("A subcommand is required"));
+}
+
+TEST(Cli, VersionAndHelp) {
+  HostRun version = run_host(with("good", {"--version"}));
+  EXPECT_EQ(version.status, 0);
+  EXPECT_THAT(version.out, StartsWith("mthrl "));
+  HostRun help = run_host(with("good", {"--help"}));
+  EXPECT_EQ(help.status, 0);
+  EXPECT_THAT(help.out, HasSubstr("validate"));
+  EXPECT_THAT(help.out, HasSubstr("fixture-echo"));
+}
+
+}  // namespace
+}  // namespace mthrl

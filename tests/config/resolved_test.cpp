@@ -1,0 +1,62 @@
+// The resolved config holds every key and reads back to the same settings.
+
+#include "mthrl/config/resolved.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "config/config_fixture.hpp"
+#include "mthrl/io/atomic_file.hpp"
+
+namespace mthrl {
+namespace {
+
+using ResolvedTest = testing::ConfigTest;
+
+TEST_F(ResolvedTest, ListsEveryKeyWithDefaultsAndRoundTrips) {
+  ExperimentConfig config =
+      validate(write("c.yaml", "high:\n  plugin: fixture\n  label: '3'\n  widths: [8]\n"));
+  ConfigNode resolved = resolved_config(config, registry_);
+  const ConfigNode* high = resolved.find("high");
+  ASSERT_NE(high, nullptr);
+  EXPECT_EQ(high->find("plugin")->text(), "fixture");
+  EXPECT_EQ(high->find("lanes")->text(), "3");
+  EXPECT_EQ(high->find("reward")->find("collision")->text(), "-1");
+
+  auto out = dir_ / "resolved.yaml";
+  write_resolved_config(out, config, registry_);
+  ExperimentConfig again = validate(out);
+  EXPECT_EQ(again.find("high")->settings.values(), config.find("high")->settings.values());
+  // Every key is now written by the user: nothing is left to defaults.
+  for (const auto& [key, value] : again.find("high")->settings.values()) {
+    EXPECT_TRUE(again.find("high")->settings.is_set(key)) << key;
+  }
+}
+
+TEST_F(ResolvedTest, WritingReplacesTheFileAtomically) {
+  auto out = dir_ / "resolved.yaml";
+  testing::write_file(out, "old contents\n");
+  write_resolved_config(out, validate(write("c.yaml", "low: {plugin: fixture}\n")), registry_);
+  std::ifstream in(out);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str().rfind("low:", 0), 0u);
+  // No temporary file is left behind.
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 2);
+}
+
+TEST(AtomicFile, FailureNamesThePathAndLeavesNoFile) {
+  try {
+    write_file_atomically("/nonexistent-dir/x.yaml", "data");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent-dir/x.yaml: cannot write", 0), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace mthrl
