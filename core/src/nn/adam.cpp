@@ -1,0 +1,110 @@
+#include "mthrl/nn/adam.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mthrl::nn {
+namespace {
+
+std::string moment_name(std::string_view prefix, char moment, std::size_t i) {
+  return fmt::format("{}/{}/{}", prefix, moment, i);
+}
+
+}  // namespace
+
+bool AdamOptions::is_valid(std::string* error) const {
+  std::string message;
+  if (!lr.is_valid(&message)) {
+    message = "lr: " + message;
+  } else if (!(beta1 >= 0 && beta1 < 1)) {
+    message = fmt::format("beta1 must be in [0, 1), got {}", beta1);
+  } else if (!(beta2 >= 0 && beta2 < 1)) {
+    message = fmt::format("beta2 must be in [0, 1), got {}", beta2);
+  } else if (!(std::isfinite(eps) && eps > 0)) {
+    message = fmt::format("eps must be finite and > 0, got {}", eps);
+  } else if (!(std::isfinite(weight_decay) && weight_decay >= 0)) {
+    message = fmt::format("weight_decay must be finite and >= 0, got {}", weight_decay);
+  } else {
+    return true;
+  }
+  if (error != nullptr) *error = message;
+  return false;
+}
+
+namespace {
+
+const AdamOptions& validated(const AdamOptions& options) {
+  std::string error;
+  if (!options.is_valid(&error)) throw std::invalid_argument("nn::AdamOptions: " + error);
+  return options;
+}
+
+}  // namespace
+
+template <typename T>
+BasicAdam<T>::BasicAdam(ParameterList<T> parameters, const AdamOptions& options)
+    : BasicOptimizer<T>(std::move(parameters), validated(options).lr), options_(options) {
+  for (const BasicParameter<T>* p : this->parameters()) {
+    m_.push_back(MatrixR<T>::Zero(p->value.rows(), p->value.cols()));
+    v_.push_back(MatrixR<T>::Zero(p->value.rows(), p->value.cols()));
+  }
+}
+
+template <typename T>
+void BasicAdam<T>::update(std::size_t index, T rate, std::int64_t update) {
+  BasicParameter<T>& p = *this->parameters()[index];
+  auto w = p.value.array();
+  auto m = m_[index].array();
+  auto v = v_[index].array();
+  const T beta1 = static_cast<T>(options_.beta1);
+  const T beta2 = static_cast<T>(options_.beta2);
+  const T decay = static_cast<T>(options_.weight_decay);
+  // Bias corrections in double: beta2^t is 1 - O(t * 1e-3) and loses digits in float.
+  const auto t = static_cast<double>(update);
+  const T step_size = static_cast<T>(rate / (1.0 - std::pow(options_.beta1, t)));
+  const T inv_sqrt_correction2 = static_cast<T>(1.0 / std::sqrt(1.0 - std::pow(options_.beta2, t)));
+  const T eps = static_cast<T>(options_.eps);
+  // AdamW shrinks the weights directly; classic Adam adds the L2 term to the gradient.
+  const T l2 = options_.decoupled_weight_decay ? T(0) : decay;
+  if (options_.decoupled_weight_decay) w *= T(1) - rate * decay;
+  const auto g = p.grad.array() + l2 * w;
+  m = beta1 * m + (T(1) - beta1) * g;
+  v = beta2 * v + (T(1) - beta2) * g.square();
+  w -= step_size * m / (v.sqrt() * inv_sqrt_correction2 + eps);
+}
+
+template <typename T>
+void BasicAdam<T>::save_rule_state(ArchiveWriter& out, std::string_view prefix) const {
+  for (std::size_t i = 0; i < m_.size(); ++i) {
+    out.add_matrix<T>(moment_name(prefix, 'm', i), m_[i]);
+    out.add_matrix<T>(moment_name(prefix, 'v', i), v_[i]);
+  }
+}
+
+template <typename T>
+void BasicAdam<T>::check_rule_state(const ArchiveReader& in, std::string_view prefix) const {
+  for (std::size_t i = 0; i < m_.size(); ++i) {
+    in.check_matrix<T>(moment_name(prefix, 'm', i), m_[i].rows(), m_[i].cols());
+    in.check_matrix<T>(moment_name(prefix, 'v', i), v_[i].rows(), v_[i].cols());
+  }
+  if (in.contains(moment_name(prefix, 'm', m_.size()))) {
+    throw ArchiveError(in.source(), fmt::format("'{}' holds Adam state for more than the {} "
+                                                "parameters of this optimiser",
+                                                prefix, m_.size()));
+  }
+}
+
+template <typename T>
+void BasicAdam<T>::load_rule_state(const ArchiveReader& in, std::string_view prefix) {
+  for (std::size_t i = 0; i < m_.size(); ++i) {
+    in.read_matrix<T>(moment_name(prefix, 'm', i), m_[i]);
+    in.read_matrix<T>(moment_name(prefix, 'v', i), v_[i]);
+  }
+}
+
+template class BasicAdam<float>;
+template class BasicAdam<double>;
+
+}  // namespace mthrl::nn

@@ -1,0 +1,105 @@
+#include "mthrl/nn/init.hpp"
+
+#include <Eigen/QR>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <utility>
+
+namespace mthrl::nn {
+namespace {
+
+// Uniform in (0, 1): the top 53 bits of one draw, never exactly 0 (log below) or 1.
+double uniform_open(std::mt19937_64& rng) {
+  return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
+}
+
+// Standard normal by Box-Muller, one pair of uniforms per deviate (no cached state).
+double standard_normal(std::mt19937_64& rng) {
+  const double u1 = uniform_open(rng);
+  const double u2 = uniform_open(rng);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
+  Eigen::MatrixXd m(rows, cols);
+  // Row by row so that the stream order does not depend on Eigen's storage order.
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = standard_normal(rng);
+  }
+  return m;
+}
+
+Eigen::MatrixXd orthogonal(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
+  // QR of a tall Gaussian matrix; the sign fix makes Q uniformly distributed (Mezzadri 2007).
+  const bool wide = cols > rows;
+  const Eigen::Index tall = wide ? cols : rows;
+  const Eigen::Index narrow = wide ? rows : cols;
+  const Eigen::MatrixXd a = gaussian(tall, narrow, rng);
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(tall, narrow);
+  const Eigen::MatrixXd r = qr.matrixQR().topRows(narrow).triangularView<Eigen::Upper>();
+  for (Eigen::Index j = 0; j < narrow; ++j) {
+    if (r(j, j) < 0) q.col(j) *= -1.0;
+  }
+  if (wide) return q.transpose();
+  return q;
+}
+
+constexpr std::array<std::pair<InitKind, std::string_view>, 4> kNames = {{
+    {InitKind::kOrthogonal, "orthogonal"},
+    {InitKind::kXavierUniform, "xavier_uniform"},
+    {InitKind::kHeNormal, "he_normal"},
+    {InitKind::kZeros, "zeros"},
+}};
+
+}  // namespace
+
+template <typename T>
+void initialize(MatrixR<T>& weight, const Init& init, std::mt19937_64& rng) {
+  const Eigen::Index fan_in = weight.rows();
+  const Eigen::Index fan_out = weight.cols();
+  switch (init.kind) {
+    case InitKind::kOrthogonal:
+      weight = (init.gain * orthogonal(fan_in, fan_out, rng)).cast<T>();
+      return;
+    case InitKind::kXavierUniform: {
+      const double a = init.gain * std::sqrt(6.0 / static_cast<double>(fan_in + fan_out));
+      for (Eigen::Index i = 0; i < fan_in; ++i) {
+        for (Eigen::Index j = 0; j < fan_out; ++j) {
+          weight(i, j) = static_cast<T>(a * (2.0 * uniform_open(rng) - 1.0));
+        }
+      }
+      return;
+    }
+    case InitKind::kHeNormal:
+      weight = (init.gain * std::sqrt(2.0 / static_cast<double>(fan_in)) *
+                gaussian(fan_in, fan_out, rng))
+                   .cast<T>();
+      return;
+    case InitKind::kZeros:
+      weight.setZero();
+      return;
+  }
+  throw std::invalid_argument("nn::initialize: unknown InitKind");
+}
+
+std::string_view to_string(InitKind kind) {
+  for (const auto& [k, name] : kNames) {
+    if (k == kind) return name;
+  }
+  return "unknown";
+}
+
+std::optional<InitKind> parse_init(std::string_view name) {
+  for (const auto& [k, known] : kNames) {
+    if (known == name) return k;
+  }
+  return std::nullopt;
+}
+
+template void initialize(MatrixR<float>&, const Init&, std::mt19937_64&);
+template void initialize(MatrixR<double>&, const Init&, std::mt19937_64&);
+
+}  // namespace mthrl::nn

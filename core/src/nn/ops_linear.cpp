@@ -1,0 +1,83 @@
+// linear() and matmul(): the matrix products, where nearly all the time of a train step goes.
+// Both hand Eigen's GEMM plain row-major maps and write into preallocated node buffers.
+
+#include "activation_kernels.hpp"
+#include "checks.hpp"
+#include "mthrl/nn/ops.hpp"
+
+namespace mthrl::nn {
+namespace {
+
+template <typename T>
+void backward_linear(BasicTape<T>& tape, BasicNode<T>& n) {
+  const BasicNode<T>& x = tape.node(n.inputs[0]);
+  const BasicNode<T>& w = tape.node(n.inputs[1]);
+  const auto activation = static_cast<Activation>(n.option);
+  // Gradient before the activation, dz = dy * f'(y); the identity needs no pass.
+  const T* dz_data = n.grad;
+  if (activation != Activation::kIdentity) {
+    n.scratch.resize(n.rows, n.cols);
+    detail::activation_backward(n.value, n.grad, n.scratch.data(), n.scratch.size(), activation,
+                                n.alpha);
+    dz_data = n.scratch.data();
+  }
+  const ConstMatrixMap<T> dz(dz_data, n.rows, n.cols);
+  if (w.needs_grad) tape.add_to_grad(n.inputs[1], x.value_map().transpose() * dz);
+  if (tape.node(n.inputs[2]).needs_grad) tape.add_to_grad(n.inputs[2], dz.colwise().sum());
+  if (x.needs_grad) tape.add_to_grad(n.inputs[0], dz * w.value_map().transpose());
+}
+
+template <typename T>
+void backward_matmul(BasicTape<T>& tape, BasicNode<T>& n) {
+  const BasicNode<T>& a = tape.node(n.inputs[0]);
+  const BasicNode<T>& b = tape.node(n.inputs[1]);
+  const ConstMatrixMap<T> g = n.grad_map();
+  if (a.needs_grad) tape.add_to_grad(n.inputs[0], g * b.value_map().transpose());
+  if (b.needs_grad) tape.add_to_grad(n.inputs[1], a.value_map().transpose() * g);
+}
+
+}  // namespace
+
+template <typename T>
+BasicVar<T> linear(BasicVar<T> x, BasicVar<T> weight, BasicVar<T> bias, Activation activation,
+                   Scalar<T> leaky_slope) {
+  detail::require(
+      x.cols() == weight.rows(), "linear",
+      fmt::format("input {} does not fit weight {}", detail::shape(x), detail::shape(weight)));
+  detail::require(
+      bias.rows() == 1 && bias.cols() == weight.cols(), "linear",
+      fmt::format("bias {} does not fit weight {}", detail::shape(bias), detail::shape(weight)));
+  detail::require(leaky_slope >= 0, "linear", "the leaky slope must be >= 0");
+  BasicTape<T>& tape = x.tape();
+  const BasicVar<T> y =
+      tape.record(x.rows(), weight.cols(), &backward_linear<T>, {x, weight, bias});
+  BasicNode<T>& n = tape.mutable_node(y);
+  n.option = static_cast<int>(activation);
+  n.alpha = leaky_slope;
+  MatrixMap<T> out(n.value, n.rows, n.cols);
+  out.noalias() = x.value() * weight.value();
+  out.rowwise() += bias.value().row(0);
+  detail::activate_in_place(n.value, out.size(), activation, n.alpha);
+  return y;
+}
+
+template <typename T>
+BasicVar<T> matmul(BasicVar<T> a, BasicVar<T> b) {
+  detail::require(
+      a.cols() == b.rows(), "matmul",
+      fmt::format("shapes {} and {} do not multiply", detail::shape(a), detail::shape(b)));
+  BasicTape<T>& tape = a.tape();
+  const BasicVar<T> y = tape.record(a.rows(), b.cols(), &backward_matmul<T>, {a, b});
+  BasicNode<T>& n = tape.mutable_node(y);
+  MatrixMap<T>(n.value, n.rows, n.cols).noalias() = a.value() * b.value();
+  return y;
+}
+
+#define MTHRL_NN_INSTANTIATE(T)                                                              \
+  template BasicVar<T> linear(BasicVar<T>, BasicVar<T>, BasicVar<T>, Activation, Scalar<T>); \
+  template BasicVar<T> matmul(BasicVar<T>, BasicVar<T>);
+MTHRL_NN_INSTANTIATE(float)
+MTHRL_NN_INSTANTIATE(double)
+#undef MTHRL_NN_INSTANTIATE
+
+}  // namespace mthrl::nn

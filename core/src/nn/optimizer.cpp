@@ -1,0 +1,53 @@
+#include "mthrl/nn/optimizer.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+namespace mthrl::nn {
+
+template <typename T>
+BasicOptimizer<T>::BasicOptimizer(ParameterList<T> parameters, const LrSchedule& schedule)
+    : parameters_(std::move(parameters)), schedule_(schedule) {
+  std::string error;
+  if (!schedule.is_valid(&error)) throw std::invalid_argument("nn optimiser: " + error);
+  for (const BasicParameter<T>* p : parameters_) {
+    if (p == nullptr) throw std::invalid_argument("nn optimiser: null parameter");
+  }
+}
+
+template <typename T>
+void BasicOptimizer<T>::step() {
+  const T rate = static_cast<T>(learning_rate());
+  for (std::size_t i = 0; i < parameters_.size(); ++i) {
+    if (!parameters_[i]->frozen) update(i, rate, steps_ + 1);
+  }
+  ++steps_;
+}
+
+template <typename T>
+void BasicOptimizer<T>::zero_grad() {
+  for (BasicParameter<T>* p : parameters_) p->zero_grad();
+}
+
+template <typename T>
+void BasicOptimizer<T>::save_state(ArchiveWriter& out, std::string_view prefix) const {
+  out.add_int(fmt::format("{}/steps", prefix), steps_);
+  save_rule_state(out, prefix);
+}
+
+template <typename T>
+void BasicOptimizer<T>::load_state(const ArchiveReader& in, std::string_view prefix) {
+  const std::int64_t steps = in.read_int(fmt::format("{}/steps", prefix));
+  if (steps < 0) {
+    throw ArchiveError(in.source(), fmt::format("entry '{}/steps' is negative", prefix));
+  }
+  check_rule_state(in, prefix);
+  load_rule_state(in, prefix);
+  steps_ = steps;
+}
+
+template class BasicOptimizer<float>;
+template class BasicOptimizer<double>;
+
+}  // namespace mthrl::nn
