@@ -1,0 +1,124 @@
+#include "environment.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "highway_env_reward.hpp"
+#include "kinematics_observation.hpp"
+#include "mthrl/driving/math.hpp"
+#include "paper_observation.hpp"
+#include "paper_reward.hpp"
+#include "spawn.hpp"
+
+namespace highway {
+namespace {
+
+mthrl::EnvSpec make_spec(const HighwayConfig& c) {
+  mthrl::EnvSpec spec;
+  spec.observation_size = c.observation == ObservationModel::kPaper
+                              ? kPaperObservationSize
+                              : kKinematicsRows * kKinematicsFeatures;
+  spec.action.low = {-c.max_steering, -c.max_acceleration};
+  spec.action.high = {c.max_steering, c.max_acceleration};
+  spec.action_names = {"steering", "acceleration"};
+  spec.control_period = 1.0 / c.policy_frequency;
+  spec.max_episode_time = c.duration;
+  return spec;
+}
+
+void check_size(std::size_t got, std::size_t want, const char* what) {
+  if (got != want) {
+    throw std::invalid_argument(std::string("highway: ") + what + " has size " +
+                                std::to_string(got) + ", expected " + std::to_string(want));
+  }
+}
+
+}  // namespace
+
+HighwayEnvironment::HighwayEnvironment(const HighwayConfig& config)
+    : config_(config),
+      spec_(make_spec(config)),
+      sim_(Road(config.lanes, config.lane_width, config.road_length, config.speed_limit),
+           SimulationParams{}),
+      clock_(config.simulation_frequency, config.policy_frequency),
+      scene_(sim_) {
+  reset(0);
+}
+
+void HighwayEnvironment::reset(std::uint64_t seed) {
+  random_.seed(seed);
+  sim_.reset(
+      config_.scenario == Scenario::kPaper
+          ? spawn_paper(sim_.road(), config_.paper_traffic, config_.ego, random_)
+          : spawn_highway_env(sim_.road(), config_.highway_env_traffic, config_.ego, random_));
+  clock_.reset();
+  last_command_ = {};
+  steps_ = 0;
+  scene_.refresh(clock_.time());
+}
+
+mthrl::StepResult HighwayEnvironment::step(std::span<const double> action) {
+  check_size(action.size(), 2, "the action");
+  for (double a : action) {
+    if (!std::isfinite(a)) {
+      throw std::invalid_argument("highway: the action [" + std::to_string(action[0]) + ", " +
+                                  std::to_string(action[1]) + "] is not finite");
+    }
+  }
+  using mthrl::driving::clip;
+  const mthrl::driving::BicycleCommand command{
+      clip(action[1], -config_.max_acceleration, config_.max_acceleration),
+      clip(action[0], -config_.max_steering, config_.max_steering)};
+  clock_.step(sim_, command);
+  ++steps_;
+  scene_.refresh(clock_.time());
+
+  mthrl::StepResult result;
+  const bool off_road = !on_road(sim_, 0);
+  result.reward = reward(command);
+  result.terminated = sim_.vehicle(0).crashed || (config_.terminate_off_road && off_road);
+  result.truncated = clock_.time() >= config_.duration;
+  result.elapsed_steps = steps_;
+  last_command_ = command;
+  return result;
+}
+
+double HighwayEnvironment::reward(const mthrl::driving::BicycleCommand& command) const {
+  if (config_.reward == RewardModel::kHighwayEnv) {
+    return highway_env_reward(sim_, config_.highway_env_reward).reward;
+  }
+  PaperRewardInput in;
+  in.violation = scene_.violation().any();
+  in.speed = sim_.vehicle(0).speed;
+  in.steering = command.steering;
+  in.acceleration = command.acceleration;
+  in.last_steering = last_command_.steering;
+  in.last_acceleration = last_command_.acceleration;
+  return paper_reward(config_.paper_reward, in);
+}
+
+void HighwayEnvironment::observe(std::span<double> out) const {
+  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  if (config_.observation == ObservationModel::kPaper) {
+    const PaperObservation obs = paper_observation(sim_, config_.paper_observation);
+    std::copy(obs.begin(), obs.end(), out.begin());
+  } else {
+    // The Kinematics observation is defined normalised (float32), as in highway-env.
+    const KinematicsObservation obs = kinematics_observation(sim_);
+    std::copy(obs.begin(), obs.end(), out.begin());
+  }
+}
+
+void HighwayEnvironment::observe_normalised(std::span<float> out) const {
+  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  if (config_.observation == ObservationModel::kPaper) {
+    normalise_paper_observation(paper_observation(sim_, config_.paper_observation), sim_.road(),
+                                config_.paper_observation, out);
+  } else {
+    const KinematicsObservation obs = kinematics_observation(sim_);
+    std::copy(obs.begin(), obs.end(), out.begin());
+  }
+}
+
+}  // namespace highway

@@ -1,0 +1,46 @@
+#pragma once
+// The `highway` Env: the simulator, a scenario spawner, an observation and a reward model behind
+// mthrl::Env. One step() is one control period (1 / policy_frequency s); the action is
+// [steering (rad), acceleration (m/s^2)], clipped to the configured box and applied on the
+// first frame of the step, then held (highway-env's ContinuousAction semantics in physical units).
+
+#include <cstdint>
+
+#include "env_config.hpp"
+#include "highway_scene.hpp"
+#include "mthrl/env.hpp"
+#include "policy_clock.hpp"
+#include "random.hpp"
+#include "simulation.hpp"
+
+namespace highway {
+
+class HighwayEnvironment final : public mthrl::Env {
+ public:
+  // Starts with the episode of seed 0.
+  explicit HighwayEnvironment(const HighwayConfig& config);
+
+  const mthrl::EnvSpec& spec() const override { return spec_; }
+  void reset(std::uint64_t seed) override;
+  mthrl::StepResult step(std::span<const double> action) override;
+  void observe(std::span<double> out) const override;
+  void observe_normalised(std::span<float> out) const override;
+  const mthrl::DrivingScene& scene() const override { return scene_; }
+
+  const Simulation& simulation() const { return sim_; }
+  const HighwayConfig& config() const { return config_; }
+
+ private:
+  double reward(const mthrl::driving::BicycleCommand& command) const;
+
+  HighwayConfig config_;
+  mthrl::EnvSpec spec_;
+  Simulation sim_;
+  PolicyClock clock_;
+  HighwayScene scene_;
+  Random random_;
+  mthrl::driving::BicycleCommand last_command_;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace highway

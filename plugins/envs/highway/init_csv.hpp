@@ -1,0 +1,19 @@
+#pragma once
+// Reads a highway-env *_init.csv (every vehicle right after reset) into simulator vehicles.
+//
+// Columns: vehicle, class (Vehicle | IDMVehicle), x, y, heading, speed, target_speed, DELTA,
+// timer, lane_id, check_collisions. The IDM-only columns are empty for a plain Vehicle. Rows are
+// taken in file order, which is highway-env's list order (row 0 = the ego). A malformed value
+// throws std::runtime_error naming the file, the line and the column.
+
+#include <string>
+#include <vector>
+
+#include "road.hpp"
+#include "vehicle.hpp"
+
+namespace highway {
+
+std::vector<Vehicle> read_init_csv(const std::string& path, const Road& road);
+
+}  // namespace highway
