@@ -27,7 +27,7 @@ tracking::StraightRoadScene scene_at(double y, double speed, double heading = 0)
   return scene;
 }
 
-TEST(Continuous, BoundsDependOnSpeedAndLanePosition) {
+TEST(GuidanceContinuous, BoundsDependOnSpeedAndLanePosition) {
   const auto g = make();
   // Middle lane, 0.5 m right of the centre: y_g spans the neighbouring centres.
   for (double v : {0.0, 10.0, 25.0}) {
@@ -45,7 +45,7 @@ TEST(Continuous, BoundsDependOnSpeedAndLanePosition) {
   EXPECT_NEAR(edge.options[0].high[1], 4.0, 1e-12);
 }
 
-TEST(Continuous, BuildsAQuinticToTheTargetPoint) {
+TEST(GuidanceContinuous, BuildsAQuinticToTheTargetPoint) {
   const auto g = make();
   const tracking::StraightRoadScene scene = scene_at(4.0, 20, -0.03);
   const MotionGuidance m = g->build({0, {70.0, 2.5}}, scene);
@@ -63,7 +63,7 @@ TEST(Continuous, BuildsAQuinticToTheTargetPoint) {
   EXPECT_NEAR(back.params[1], 2.5, 1e-9);
 }
 
-TEST(Continuous, ClampsTargetsAndRejectsNaN) {
+TEST(GuidanceContinuous, ClampsTargetsAndRejectsNaN) {
   const auto g = make();
   const tracking::StraightRoadScene scene = scene_at(4.0, 20);
   const MotionGuidance m = g->build({0, {1e4, -20.0}}, scene);
@@ -76,7 +76,7 @@ TEST(Continuous, ClampsTargetsAndRejectsNaN) {
   EXPECT_THROW(g->build({1, {60.0, 0.0}}, scene), std::invalid_argument);
 }
 
-TEST(Continuous, UpdateTracksTheRemainingTarget) {
+TEST(GuidanceContinuous, UpdateTracksTheRemainingTarget) {
   const auto g = make();
   tracking::StraightRoadScene scene = scene_at(4.0, 20);
   MotionGuidance m = g->build({0, {70.0, 2.5}}, scene);

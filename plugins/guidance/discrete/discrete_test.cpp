@@ -28,7 +28,7 @@ tracking::StraightRoadScene scene_at(double y, double speed) {
   return scene;
 }
 
-TEST(Discrete, DeclaresThreeOrNineParameterlessOptions) {
+TEST(GuidanceDiscrete, DeclaresThreeOrNineParameterlessOptions) {
   const HighActionSpace lanes = make()->action_space(scene_at(4, 25));
   ASSERT_EQ(lanes.options.size(), 3u);
   EXPECT_EQ(lanes.options[kLeft].name, "left");
@@ -40,7 +40,7 @@ TEST(Discrete, DeclaresThreeOrNineParameterlessOptions) {
   EXPECT_EQ(make("{speed_options: true}")->encoding_size(), 9u + 3u + 63u);
 }
 
-TEST(Discrete, LaneChangeHasAFixedShapeScaledBySpeed) {
+TEST(GuidanceDiscrete, LaneChangeHasAFixedShapeScaledBySpeed) {
   const auto g = make();
   for (double v : {10.0, 25.0}) {
     const MotionGuidance m = g->build({kRight, {}}, scene_at(4.3, v));
@@ -58,7 +58,7 @@ TEST(Discrete, LaneChangeHasAFixedShapeScaledBySpeed) {
   EXPECT_NEAR(keep.target.y, -0.3, 1e-9);  // back to the centre
 }
 
-TEST(Discrete, TargetSpeedsStepAlongTheLadder) {
+TEST(GuidanceDiscrete, TargetSpeedsStepAlongTheLadder) {
   const auto g = make("{speed_options: true}");
   const tracking::StraightRoadScene scene = scene_at(4, 23);  // nearest level 25
   EXPECT_EQ(g->build({kKeep * 3 + kSlower, {}}, scene).target.speed, 20.0);
@@ -71,7 +71,7 @@ TEST(Discrete, TargetSpeedsStepAlongTheLadder) {
   EXPECT_EQ(make("{target_speeds: [15, 18]}")->build({kKeep, {}}, scene).target.speed, 18.0);
 }
 
-TEST(Discrete, EdgesAndBadInput) {
+TEST(GuidanceDiscrete, EdgesAndBadInput) {
   const auto g = make();
   const MotionGuidance m = g->build({kRight, {}}, scene_at(8, 25));
   EXPECT_EQ(m.target_lane, 2);
@@ -83,7 +83,7 @@ TEST(Discrete, EdgesAndBadInput) {
                ConfigError);
 }
 
-TEST(Discrete, RelabelsLaneAndSpeedOnceReached) {
+TEST(GuidanceDiscrete, RelabelsLaneAndSpeedOnceReached) {
   const auto g = make("{speed_options: true}");
   tracking::StraightRoadScene scene = scene_at(4, 24);
   MotionGuidance m = g->build({kLeft * 3 + kFaster, {}}, scene);

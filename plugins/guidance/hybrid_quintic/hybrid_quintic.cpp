@@ -28,6 +28,8 @@ std::vector<KeySpec> keys() {
       KeySpec::integer("bvp.max_iterations", d.max_iterations)
           .in_range(1, 10000)
           .doc("Ceres iterations at most"),
+      KeySpec::boolean("bvp.skip_feasible_start", d.skip_feasible_start)
+          .doc("return the closed-form start without Ceres when no soft residual is active"),
   };
   tracking::append_keys(k, tracking::path_keys());
   tracking::append_keys(k, tracking::distance_bound_keys());
@@ -44,6 +46,7 @@ std::unique_ptr<PluginObject> create(const Settings& s) {
   o.bvp.length_weight = s.real("bvp.length_weight");
   o.bvp.curvature_samples = static_cast<int>(s.integer("bvp.curvature_samples"));
   o.bvp.max_iterations = static_cast<int>(s.integer("bvp.max_iterations"));
+  o.bvp.skip_feasible_start = s.boolean("bvp.skip_feasible_start");
   o.bvp.min_turning_radius = o.bounds.min_turning_radius;
   o.bvp.min_length = o.bounds.floor;
   return std::make_unique<HybridQuinticGuidance>(o);

@@ -37,7 +37,7 @@ double expected_low(double offset, double v) {
   return std::max({5.0, std::sqrt(std::abs(20 * offset - offset * offset)), v * v / 7.4});
 }
 
-TEST(HybridQuintic, BoundsFollowThePrototypeAsFunctionsOfSpeed) {
+TEST(GuidanceHybridQuintic, BoundsFollowThePrototypeAsFunctionsOfSpeed) {
   const auto g = make();
   for (double v : {0.0, 3.0, 8.0, 15.0, 25.0, 35.0}) {
     const HighActionSpace space = g->action_space(middle_lane_scene(v));
@@ -57,13 +57,13 @@ TEST(HybridQuintic, BoundsFollowThePrototypeAsFunctionsOfSpeed) {
   EXPECT_NEAR(fast.options[kRight].high[0], 100.0, 1e-12);
 }
 
-TEST(HybridQuintic, BoundsFollowConfiguredValues) {
+TEST(GuidanceHybridQuintic, BoundsFollowConfiguredValues) {
   const auto g = make("{bounds: {braking: 5.0, floor: 2.0}}");
   const HighActionSpace space = g->action_space(middle_lane_scene(20));
   EXPECT_NEAR(space.options[kKeep].low[0], 40.0, 1e-12);
 }
 
-TEST(HybridQuintic, BuildsTheQuinticPathToTheTargetLaneCentre) {
+TEST(GuidanceHybridQuintic, BuildsTheQuinticPathToTheTargetLaneCentre) {
   const auto g = make();
   const tracking::StraightRoadScene scene = middle_lane_scene(25, 0.05);
   const MotionGuidance m = g->build({kRight, {90.0}}, scene);
@@ -93,7 +93,7 @@ TEST(HybridQuintic, BuildsTheQuinticPathToTheTargetLaneCentre) {
   EXPECT_LT(m.points[10].y, 3.5);
 }
 
-TEST(HybridQuintic, ClampsDistanceAndRejectsNonFiniteInput) {
+TEST(GuidanceHybridQuintic, ClampsDistanceAndRejectsNonFiniteInput) {
   const auto g = make();
   const tracking::StraightRoadScene scene = middle_lane_scene(25);
   EXPECT_NEAR(g->build({kLeft, {1e6}}, scene).action.params[0], 100.0, 1e-9);
@@ -106,7 +106,7 @@ TEST(HybridQuintic, ClampsDistanceAndRejectsNonFiniteInput) {
   EXPECT_THROW(g->build({kLeft, {}}, scene), std::invalid_argument);
 }
 
-TEST(HybridQuintic, ALaneBeyondTheRoadEdgeMeansKeep) {
+TEST(GuidanceHybridQuintic, ALaneBeyondTheRoadEdgeMeansKeep) {
   const auto g = make();
   tracking::StraightRoadScene scene = middle_lane_scene(20);
   scene.ego_state().y = 0.5;
@@ -119,7 +119,7 @@ TEST(HybridQuintic, ALaneBeyondTheRoadEdgeMeansKeep) {
   EXPECT_NEAR(m.target.y, -0.5, 1e-9);  // back to the centre of lane 0
 }
 
-TEST(HybridQuintic, InverseRecoversTheAction) {
+TEST(GuidanceHybridQuintic, InverseRecoversTheAction) {
   const auto g = make();
   const tracking::StraightRoadScene scene = middle_lane_scene(22);
   for (int o : {kLeft, kKeep, kRight}) {
@@ -131,7 +131,7 @@ TEST(HybridQuintic, InverseRecoversTheAction) {
   }
 }
 
-TEST(HybridQuintic, SoftCurvatureBoundLengthensSlowLaneChanges) {
+TEST(GuidanceHybridQuintic, SoftCurvatureBoundLengthensSlowLaneChanges) {
   // At 3 m/s x_min = 8 m, shorter than a quintic lane change with |kappa| <= 1/R0 needs.
   const tracking::StraightRoadScene scene = middle_lane_scene(3);
   EXPECT_NEAR(make("{bvp: {curvature_weight: 0}}")->build({kRight, {8.0}}, scene).target.x, 8.0,
@@ -141,7 +141,7 @@ TEST(HybridQuintic, SoftCurvatureBoundLengthensSlowLaneChanges) {
   EXPECT_EQ(soft.action.params[0], soft.target.x);
 }
 
-TEST(HybridQuintic, UpdateKeepsWorldFixedPointsFixed) {
+TEST(GuidanceHybridQuintic, UpdateKeepsWorldFixedPointsFixed) {
   const auto g = make();
   tracking::StraightRoadScene scene = middle_lane_scene(25, 0.02);
   MotionGuidance m = g->build({kRight, {95.0}}, scene);
@@ -176,7 +176,7 @@ TEST(HybridQuintic, UpdateKeepsWorldFixedPointsFixed) {
   EXPECT_NEAR(m.observed.params[0], 82.5, 1e-9);
 }
 
-TEST(HybridQuintic, ObservedOptionBecomesKeepOnceInTheTargetLane) {
+TEST(GuidanceHybridQuintic, ObservedOptionBecomesKeepOnceInTheTargetLane) {
   const auto g = make();
   tracking::StraightRoadScene scene = middle_lane_scene(25);
   MotionGuidance m = g->build({kLeft, {90.0}}, scene);
@@ -198,7 +198,7 @@ TEST(HybridQuintic, ObservedOptionBecomesKeepOnceInTheTargetLane) {
   EXPECT_TRUE(crossed);
 }
 
-TEST(HybridQuintic, EncodesAFixedSizeNormalisedVector) {
+TEST(GuidanceHybridQuintic, EncodesAFixedSizeNormalisedVector) {
   const auto g = make();
   tracking::StraightRoadScene scene = middle_lane_scene(25);
   MotionGuidance m = g->build({kRight, {90.0}}, scene);

@@ -2,8 +2,10 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace mthrl::hybrid_quintic {
 
@@ -55,24 +57,33 @@ struct LengthCost {
   }
 };
 
-// Hinge on the excess of |kappa| over 1 / R0 at one u, made dimensionless by R0.
+// Hinges on the excess of |kappa| over 1 / R0 at u = i / samples, i = 0..samples, made
+// dimensionless by R0.
 struct CurvatureCost {
-  double u;
+  int samples;
   double radius;
   double weight;
 
   template <class T>
   bool operator()(const T* a, const T* length, T* r) const {
     const T& l = length[0];
-    const T uu(u);
-    const T slope = tracking::quintic_u1(a, uu) / l;
-    const T second = tracking::quintic_u2(a, uu) / (l * l);
-    const T kappa = second / pow(1.0 + slope * slope, 1.5);
-    const T excess = abs(kappa) - 1.0 / radius;
-    r[0] = excess > T(0.0) ? weight * radius * excess : T(0.0);
+    for (int i = 0; i <= samples; ++i) {
+      const T u(static_cast<double>(i) / samples);
+      const T slope = tracking::quintic_u1(a, u) / l;
+      const T second = tracking::quintic_u2(a, u) / (l * l);
+      const T excess = abs(second / pow(1.0 + slope * slope, 1.5)) - 1.0 / radius;
+      r[i] = excess > T(0.0) ? weight * radius * excess : T(0.0);
+    }
     return true;
   }
 };
+
+// True when no curvature residual is active at (a, length).
+bool curvature_feasible(const CurvatureCost& cost, const double* a, double length) {
+  std::vector<double> r(cost.samples + 1);
+  cost(a, &length, r.data());
+  return std::all_of(r.begin(), r.end(), [](double v) { return v == 0.0; });
+}
 
 }  // namespace
 
@@ -83,8 +94,23 @@ BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
   // The closed form checks the conditions for finiteness and a positive length.
   tracking::solve_quintic(conditions);
 
-  double a[6] = {0, 0, 0, 0, 0, 0};
   double length = std::max(conditions.length, options.min_length);
+  double a[6] = {0, 0, 0, 0, 0, 0};
+  if (options.start == BvpStart::kClosedForm) {
+    tracking::QuinticConditions start = conditions;
+    start.length = length;
+    const tracking::Quintic q = tracking::solve_quintic(start);
+    std::copy(q.a.begin(), q.a.end(), a);
+  }
+  const CurvatureCost curvature{options.curvature_samples, options.min_turning_radius,
+                                options.curvature_weight};
+  const bool feasible = options.curvature_weight == 0 || curvature_feasible(curvature, a, length);
+  if (options.start == BvpStart::kClosedForm && options.skip_feasible_start && feasible) {
+    BvpResult start;
+    start.path.length = length;
+    std::copy(a, a + 6, start.path.a.begin());
+    return start;
+  }
 
   ceres::Problem problem;
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoundaryCost, 6, 6, 1>(
@@ -94,13 +120,9 @@ BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
                                new LengthCost{length, options.length_weight}),
                            nullptr, &length);
   if (options.curvature_weight > 0) {
-    for (int i = 0; i <= options.curvature_samples; ++i) {
-      const double u = static_cast<double>(i) / options.curvature_samples;
-      problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<CurvatureCost, 1, 6, 1>(
-              new CurvatureCost{u, options.min_turning_radius, options.curvature_weight}),
-          nullptr, a, &length);
-    }
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CurvatureCost, ceres::DYNAMIC, 6, 1>(
+                                 new CurvatureCost(curvature), options.curvature_samples + 1),
+                             nullptr, a, &length);
     problem.SetParameterLowerBound(&length, 0, options.min_length);
   } else {
     problem.SetParameterBlockConstant(&length);
@@ -124,7 +146,8 @@ BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
   }
   BvpResult result;
   result.path.length = length;
-  for (int i = 0; i < 6; ++i) result.path.a[i] = a[i];
+  std::copy(a, a + 6, result.path.a.begin());
+  result.solved_by_ceres = true;
   result.iterations = static_cast<int>(summary.iterations.size());
   result.final_cost = summary.final_cost;
   return result;

@@ -13,12 +13,22 @@
 // tests use as the oracle. When the curvature bound from the minimum turning radius R0 is
 // violated, the solver lengthens the path instead, and the boundary conditions then hold to
 // about |curvature residual| / boundary_weight^2.
+//
+// Cost. The solver starts from the closed-form solution at the requested length. When every
+// curvature residual is zero there (the common case at highway speeds), that start is the global
+// minimum (cost 0), and with skip_feasible_start the solve returns it without running Ceres:
+// a build then costs about a microsecond instead of tens (bench/guidance).
 
 #include <string>
 
 #include "mthrl/tracking/quintic.hpp"
 
 namespace mthrl::hybrid_quintic {
+
+enum class BvpStart {
+  kClosedForm,  // the closed-form solution at the requested length
+  kStraight,    // y = 0 (tests: makes Ceres do the whole solve)
+};
 
 struct BvpOptions {
   double boundary_weight = 1e3;
@@ -28,6 +38,8 @@ struct BvpOptions {
   int curvature_samples = 16;
   double min_length = 1.0;  // lower bound on L [m]
   int max_iterations = 50;
+  BvpStart start = BvpStart::kClosedForm;
+  bool skip_feasible_start = true;  // return a zero-cost closed-form start without Ceres
 
   // True when every field is usable; otherwise names the first bad field, its value and limit.
   bool IsValid(std::string* error) const;
@@ -35,13 +47,14 @@ struct BvpOptions {
 
 struct BvpResult {
   tracking::Quintic path;
+  bool solved_by_ceres = false;
   int iterations = 0;
   double final_cost = 0;
 };
 
-// Solves the BVP for `conditions` (conditions.length is the requested L), starting from the
-// straight path y = 0. Throws std::invalid_argument for invalid options or non-finite conditions
-// and std::runtime_error when Ceres returns no usable solution.
+// Solves the BVP for `conditions` (conditions.length is the requested L). Throws
+// std::invalid_argument for invalid options or non-finite conditions and std::runtime_error when
+// Ceres returns no usable solution.
 BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
                             const BvpOptions& options);
 

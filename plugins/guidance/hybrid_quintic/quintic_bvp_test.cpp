@@ -38,11 +38,11 @@ double max_abs_curvature(const Quintic& q) {
   return worst;
 }
 
-TEST(ClosedForm, MeetsBoundaryConditionsTo1e9) {
+TEST(GuidanceClosedForm, MeetsBoundaryConditionsTo1e9) {
   for (const QuinticConditions& c : kCases) expect_conditions(solve_quintic(c), c, 1e-9);
 }
 
-TEST(ClosedForm, RejectsNonFiniteOrEmptyConditions) {
+TEST(GuidanceClosedForm, RejectsNonFiniteOrEmptyConditions) {
   QuinticConditions c = kCases[0];
   c.end.y = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(solve_quintic(c), std::invalid_argument);
@@ -51,12 +51,20 @@ TEST(ClosedForm, RejectsNonFiniteOrEmptyConditions) {
   EXPECT_THROW(solve_quintic(c), std::invalid_argument);
 }
 
-TEST(CeresBvp, MatchesClosedFormWithoutCurvatureResiduals) {
+// Ceres solves from y = 0, so that the residuals alone must find the closed form.
+BvpOptions from_scratch(double curvature_weight) {
   BvpOptions options;
-  options.curvature_weight = 0;
+  options.curvature_weight = curvature_weight;
+  options.start = BvpStart::kStraight;
+  return options;
+}
+
+TEST(GuidanceCeresBvp, MatchesClosedFormWithoutCurvatureResiduals) {
   for (const QuinticConditions& c : kCases) {
-    const BvpResult r = solve_quintic_bvp(c, options);
+    const BvpResult r = solve_quintic_bvp(c, from_scratch(0));
     const Quintic oracle = solve_quintic(c);
+    EXPECT_TRUE(r.solved_by_ceres);
+    EXPECT_GT(r.iterations, 1);
     EXPECT_EQ(r.path.length, c.length);
     for (int m = 0; m < 6; ++m) EXPECT_NEAR(r.path.a[m], oracle.a[m], 1e-9) << "a" << m;
     for (int i = 0; i <= 50; ++i) {
@@ -67,23 +75,32 @@ TEST(CeresBvp, MatchesClosedFormWithoutCurvatureResiduals) {
   }
 }
 
-TEST(CeresBvp, InactiveCurvatureBoundChangesNothing) {
+TEST(GuidanceCeresBvp, InactiveCurvatureBoundChangesNothing) {
   // A highway lane change: |kappa| stays far below 1 / R0 = 0.2.
   const QuinticConditions c = kCases[1];
-  const BvpResult r = solve_quintic_bvp(c, BvpOptions{});
   const Quintic oracle = solve_quintic(c);
   ASSERT_LT(max_abs_curvature(oracle), 0.01);
-  EXPECT_NEAR(r.path.length, c.length, 1e-9);
-  for (int m = 0; m < 6; ++m) EXPECT_NEAR(r.path.a[m], oracle.a[m], 1e-9);
+  const BvpResult solved = solve_quintic_bvp(c, from_scratch(10.0));
+  EXPECT_TRUE(solved.solved_by_ceres);
+  EXPECT_NEAR(solved.path.length, c.length, 1e-9);
+  for (int m = 0; m < 6; ++m) EXPECT_NEAR(solved.path.a[m], oracle.a[m], 1e-9);
+  // By default the zero-cost closed-form start is returned as it is.
+  const BvpResult skipped = solve_quintic_bvp(c, BvpOptions{});
+  EXPECT_FALSE(skipped.solved_by_ceres);
+  EXPECT_EQ(skipped.path.a, oracle.a);
 }
 
-TEST(CeresBvp, ActiveCurvatureBoundLengthensTheManoeuvre) {
+TEST(GuidanceCeresBvp, ActiveCurvatureBoundLengthensTheManoeuvre) {
   // A 4 m lane change in 8 m: the closed form turns much tighter than R0 = 5 m allows.
   const QuinticConditions c{8.0, {0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}};
   const Quintic oracle = solve_quintic(c);
   ASSERT_GT(max_abs_curvature(oracle), 0.3);
 
   const BvpResult r = solve_quintic_bvp(c, BvpOptions{});
+  EXPECT_TRUE(r.solved_by_ceres);
+  RecordProperty("iterations", r.iterations);
+  RecordProperty("length", std::to_string(r.path.length));
+  RecordProperty("kappa", std::to_string(max_abs_curvature(r.path)));
   EXPECT_GT(r.path.length, 9.0);
   EXPECT_LT(max_abs_curvature(r.path), 0.2 * 1.1);
   QuinticConditions at_solution = c;
@@ -91,7 +108,7 @@ TEST(CeresBvp, ActiveCurvatureBoundLengthensTheManoeuvre) {
   expect_conditions(r.path, at_solution, 1e-4);
 }
 
-TEST(CeresBvp, RejectsBadOptionsNamingTheField) {
+TEST(GuidanceCeresBvp, RejectsBadOptionsNamingTheField) {
   BvpOptions options;
   options.curvature_samples = 0;
   std::string error;

@@ -1,0 +1,5 @@
+mthrl_add_bench(guidance_bench SOURCES guidance_bench.cpp)
+target_compile_definitions(guidance_bench PRIVATE
+                           MTHRL_PLUGIN_DIR="${MTHRL_PLUGIN_OUTPUT_DIRECTORY}")
+add_dependencies(guidance_bench mthrl_guidance_hybrid_quintic mthrl_guidance_discrete
+                 mthrl_guidance_continuous)

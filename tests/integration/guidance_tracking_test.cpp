@@ -1,0 +1,105 @@
+// The path-tracking helpers of mthrl/tracking: Stanley's conventions and a closed loop on
+// highway-env's kinematic bicycle, and the scene adapters of the lane follower and IDM.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "mthrl/driving/bicycle.hpp"
+#include "mthrl/tracking/ego_frame.hpp"
+#include "mthrl/tracking/incremental_update.hpp"
+#include "mthrl/tracking/path_guidance.hpp"
+#include "mthrl/tracking/scene_controllers.hpp"
+#include "mthrl/tracking/stanley.hpp"
+#include "mthrl/tracking/straight_road_scene.hpp"
+
+namespace mthrl::tracking {
+namespace {
+
+std::vector<PathPoint> straight_line(double y, double heading = 0) {
+  std::vector<PathPoint> points;
+  for (int j = -2; j <= 10; ++j) {
+    points.push_back({5.0 * j, y + 5.0 * j * std::tan(heading), heading, 20, 0});
+  }
+  return points;
+}
+
+TEST(GuidanceStanley, SteersTowardsThePathAndClips) {
+  // Path 1 m to +y, parallel: cross-track term only, atan(0.5 * 1 / 20).
+  StanleyCommand c = stanley(straight_line(1.0), 0.0, 20.0);
+  EXPECT_NEAR(c.cross_track_error, 1.0, 1e-12);
+  EXPECT_NEAR(c.steering, std::atan2(0.5, 20.0), 1e-12);
+  // Path to -y and the ego heading towards +y: both terms turn it towards -y.
+  c = stanley(straight_line(-0.5), 0.1, 20.0);
+  EXPECT_NEAR(c.heading_error, -0.1, 1e-12);
+  EXPECT_NEAR(c.steering, -0.1 + std::atan2(-0.25, 20.0), 1e-12);
+  // Far off at low speed: clipped to pi/6, or to the configured limit.
+  EXPECT_NEAR(stanley(straight_line(10.0), 0.0, 1.0).steering, std::numbers::pi / 6, 1e-12);
+  EXPECT_NEAR(stanley(straight_line(-10.0), 0.0, 1.0, {0.5, 0.2}).steering, -0.2, 1e-12);
+  EXPECT_EQ(stanley(straight_line(0.0), 0.0, 0.0).nearest, 2u);
+  EXPECT_THROW(stanley(std::vector<PathPoint>{}, 0.0, 20.0), std::invalid_argument);
+}
+
+TEST(GuidanceStanley, TracksALaneChangeOnTheKinematicBicycle) {
+  StraightRoadScene scene(3, 4.0);
+  VehicleState& ego = scene.ego_state();
+  ego.y = 4.0;
+  ego.speed = 25.0;
+  scene.refresh_lanes();
+  const FrenetOrigin start = ego_origin(scene, ego.lane);
+  const Quintic path = solve_quintic(target_conditions(0.0, 90.0, 4.0));
+  MotionGuidance g = make_path_guidance(path, start, 2, ego.speed, SamplingOptions{});
+
+  driving::BicycleState body{ego.x, ego.y, ego.heading, ego.speed};
+  double worst = 0;
+  const double dt = 1.0 / 15;  // highway-env's simulation frame
+  for (int frame = 0; frame < 15 * 8; ++frame) {
+    reexpress(g, ego_origin(scene, g.frame.lane));
+    const StanleyCommand c = stanley(g, scene);
+    driving::bicycle_step({}, {0.0, c.steering}, dt, &body);
+    ego.x = body.x, ego.y = body.y, ego.heading = body.heading, ego.speed = body.speed;
+    scene.set_time((frame + 1) * dt);
+    scene.refresh_lanes();
+    const double x = ego.x - start.s;
+    const double reference = x < path.length ? path.y(x) : 4.0;
+    worst = std::max(worst, std::abs(ego.y - 4.0 - reference));
+  }
+  RecordProperty("max_cross_track_error_m", std::to_string(worst));
+  EXPECT_LT(worst, 0.15);
+  EXPECT_EQ(scene.ego().lane, 2);
+  EXPECT_NEAR(ego.y, 8.0, 0.05);
+  EXPECT_NEAR(ego.heading, 0.0, 0.01);
+}
+
+TEST(GuidanceSceneControllers, IdmFollowsTheLeaderInTheEgoLane) {
+  StraightRoadScene scene(2, 4.0);
+  scene.ego_state().speed = 20.0;
+  scene.refresh_lanes();
+  // Free road at the target speed: no acceleration; target above the limit is clipped to it.
+  EXPECT_NEAR(idm_ego_acceleration(scene, 20.0), 0.0, 1e-12);
+  EXPECT_NEAR(idm_ego_acceleration(scene, 50.0), 3.0 * (1 - std::pow(20.0 / 30.0, 4)), 1e-12);
+  // A slow leader 15 m ahead in the same lane: IDM brakes, clipped to -6.
+  scene.add_vehicle({.id = 1, .x = 15.0, .y = 0.0, .speed = 10.0});
+  EXPECT_EQ(idm_ego_acceleration(scene, 20.0), -6.0);
+  // The same leader in the other lane does not count.
+  StraightRoadScene other(2, 4.0);
+  other.ego_state().speed = 20.0;
+  other.add_vehicle({.id = 1, .x = 15.0, .y = 4.0, .speed = 10.0});
+  other.refresh_lanes();
+  EXPECT_NEAR(idm_ego_acceleration(other, 20.0), 0.0, 1e-12);
+}
+
+TEST(GuidanceSceneControllers, LaneFollowerSteersTowardsTheTargetLane) {
+  StraightRoadScene scene(3, 4.0);
+  scene.ego_state().y = 4.0;
+  scene.ego_state().speed = 20.0;
+  scene.refresh_lanes();
+  EXPECT_NEAR(lane_following_steering(scene, 1), 0.0, 1e-12);
+  EXPECT_GT(lane_following_steering(scene, 2), 0.0);
+  EXPECT_LT(lane_following_steering(scene, 0), 0.0);
+}
+
+}  // namespace
+}  // namespace mthrl::tracking
