@@ -5,5 +5,5 @@ mthrl_add_plugin(highway KIND env
     kinematics_observation.cpp paper_observation.cpp highway_env_reward.cpp paper_reward.cpp
     csv_table.cpp init_csv.cpp replay.cpp
   TESTS
-    replay_test.cpp dynamics_reference_test.cpp
+    replay_test.cpp dynamics_reference_test.cpp traffic_test.cpp env_test.cpp io_test.cpp
   LIBS CLI11::CLI11)

@@ -42,7 +42,11 @@ HighwayEnvironment::HighwayEnvironment(const HighwayConfig& config)
       sim_(Road(config.lanes, config.lane_width, config.road_length, config.speed_limit),
            SimulationParams{}),
       clock_(config.simulation_frequency, config.policy_frequency),
-      scene_(sim_) {
+      scene_(sim_),
+      // Counting steps avoids highway-env's summed 1/policy_frequency drifting below duration
+      // (ten 0.1 s steps sum to 0.9999999999999999 s).
+      max_steps_(
+          static_cast<std::int64_t>(std::ceil(config.duration * config.policy_frequency - 1e-9))) {
   reset(0);
 }
 
@@ -78,7 +82,7 @@ mthrl::StepResult HighwayEnvironment::step(std::span<const double> action) {
   const bool off_road = !on_road(sim_, 0);
   result.reward = reward(command);
   result.terminated = sim_.vehicle(0).crashed || (config_.terminate_off_road && off_road);
-  result.truncated = clock_.time() >= config_.duration;
+  result.truncated = steps_ >= max_steps_;
   result.elapsed_steps = steps_;
   last_command_ = command;
   return result;

@@ -41,6 +41,7 @@ class HighwayEnvironment final : public mthrl::Env {
   Random random_;
   mthrl::driving::BicycleCommand last_command_;
   std::int64_t steps_ = 0;
+  std::int64_t max_steps_;  // truncation: ceil(duration * policy_frequency)
 };
 
 }  // namespace highway
