@@ -49,9 +49,9 @@ std::string run_kinematics(const KinematicCase& c) {
   return csv;
 }
 
-class KinematicsReference : public ::testing::TestWithParam<KinematicCase> {};
+class HighwayKinematicsReference : public ::testing::TestWithParam<KinematicCase> {};
 
-TEST_P(KinematicsReference, MatchesHighwayEnv) {
+TEST_P(HighwayKinematicsReference, MatchesHighwayEnv) {
   const KinematicCase& c = GetParam();
   const CsvTable actual = CsvTable::parse(run_kinematics(c), "kinematics");
   const CsvTable expected = CsvTable::read(reference_file(c.file));
@@ -60,7 +60,7 @@ TEST_P(KinematicsReference, MatchesHighwayEnv) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Fixtures, KinematicsReference,
+    Fixtures, HighwayKinematicsReference,
     ::testing::Values(KinematicCase{"kin_const_steer_acc_dt15.csv", 10, 0.1, 1.0, 1.0 / 15, true},
                       KinematicCase{"kin_const_steer_acc_dt5.csv", 10, 0.1, 1.0, 1.0 / 5, true},
                       KinematicCase{"kin_max_speed_clip_dt15.csv", 39.9, 0.05, 5.0, 1.0 / 15, true},
@@ -132,17 +132,17 @@ void check_road_scenario(const std::string& file, const std::vector<Spawn>& spaw
   }
 }
 
-TEST(RoadScenario, IdmFollowsWithoutLaneChange) {
+TEST(HighwayRoadScenario, IdmFollowsWithoutLaneChange) {
   check_road_scenario("idm_follow_nolc.csv",
                       {{"leader", false, 100, 0, 0, 20, 0}, {"follower", true, 50, 0, 0, 25, 30}});
 }
 
-TEST(RoadScenario, IdmStopsBehindStoppedVehicle) {
+TEST(HighwayRoadScenario, IdmStopsBehindStoppedVehicle) {
   check_road_scenario("idm_stop_behind_stopped.csv",
                       {{"stopped", false, 200, 0, 0, 0, 0}, {"follower", true, 0, 0, 0, 25, 25}});
 }
 
-TEST(RoadScenario, IdmKeepsLaneFromOffset) {
+TEST(HighwayRoadScenario, IdmKeepsLaneFromOffset) {
   check_road_scenario("idm_lane_keep_offset.csv", {{"ego", true, 0, 1.5, 0.05, 25, 25}});
 }
 

@@ -38,7 +38,7 @@ std::string config_error(const std::string& yaml) {
 
 // --- Configuration ----------------------------------------------------------------------------
 
-TEST(Config, RejectsImpossibleSettings) {
+TEST(HighwayConfig, RejectsImpossibleSettings) {
   EXPECT_NE(config_error("lanes: 0").find("env.lanes"), std::string::npos);
   EXPECT_NE(config_error("speed_limit: 0").find("env.speed_limit"), std::string::npos);
   EXPECT_NE(config_error("paper: {vc_ratio: 20}").find("env.paper.vc_ratio"), std::string::npos);
@@ -51,7 +51,7 @@ TEST(Config, RejectsImpossibleSettings) {
   EXPECT_EQ(config_error(""), "");
 }
 
-TEST(Config, ParitySwitchFollowsScenario) {
+TEST(HighwayConfig, ParitySwitchFollowsScenario) {
   EXPECT_FALSE(config("").parity);
   EXPECT_TRUE(config("scenario: highway_env").parity);
   EXPECT_FALSE(config("scenario: highway_env\nparity: off").parity);
@@ -77,7 +77,7 @@ std::vector<double> rollout(HighwayEnvironment& env, std::uint64_t seed) {
   return trace;
 }
 
-TEST(Env, SameSeedSameEpisode) {
+TEST(HighwayEnv, SameSeedSameEpisode) {
   for (const char* yaml : {"", "scenario: highway_env"}) {
     HighwayEnvironment env(config(yaml));
     const std::vector<double> a = rollout(env, 11);
@@ -88,7 +88,7 @@ TEST(Env, SameSeedSameEpisode) {
   }
 }
 
-TEST(Env, RejectsNonFiniteActionsWithoutSideEffects) {
+TEST(HighwayEnv, RejectsNonFiniteActionsWithoutSideEffects) {
   HighwayEnvironment env(config(""));
   env.step(std::vector<double>{0.0, 1.0});
   const std::vector<Vehicle> before(env.simulation().vehicles().begin(),
@@ -108,7 +108,7 @@ TEST(Env, RejectsNonFiniteActionsWithoutSideEffects) {
   }
 }
 
-TEST(Env, TruncatesAtDurationAndClipsActions) {
+TEST(HighwayEnv, TruncatesAtDurationAndClipsActions) {
   HighwayEnvironment env(config("duration: 1\npaper: {vc_ratio: 0.01}"));
   mthrl::StepResult r;
   for (int k = 0; k < 10; ++k) r = env.step(std::vector<double>{0.0, 100.0});
@@ -119,7 +119,7 @@ TEST(Env, TruncatesAtDurationAndClipsActions) {
 
 // --- Paper scenario ---------------------------------------------------------------------------
 
-TEST(PaperScenario, TrafficAheadAndBehindAtTheConfiguredDensity) {
+TEST(HighwayPaperScenario, TrafficAheadAndBehindAtTheConfiguredDensity) {
   HighwayEnvironment env(config(""));
   int behind = 0, ahead = 0;
   std::vector<int> ego_lanes(3, 0);
@@ -148,7 +148,7 @@ TEST(PaperScenario, TrafficAheadAndBehindAtTheConfiguredDensity) {
 
 // --- Observation and reward -------------------------------------------------------------------
 
-TEST(PaperObservation, SlotsRangeAndNormalisation) {
+TEST(HighwayPaperObservation, SlotsRangeAndNormalisation) {
   const Road road = three_lanes();
   Simulation sim(road, SimulationParams{});
   sim.reset({on_lane(road, 1, 500, 20, false),   // ego, lane 1
@@ -182,7 +182,7 @@ TEST(PaperObservation, SlotsRangeAndNormalisation) {
   EXPECT_FLOAT_EQ(n[6 + 1], 0.25f);
 }
 
-TEST(PaperReward, Equation19Terms) {
+TEST(HighwayPaperReward, Equation19Terms) {
   PaperRewardInput in;
   in.speed = 18;
   EXPECT_DOUBLE_EQ(paper_reward({}, in), 1.0);
@@ -199,7 +199,7 @@ TEST(PaperReward, Equation19Terms) {
 
 // --- Scene queries ----------------------------------------------------------------------------
 
-TEST(Scene, NeighboursTtcPredictionAndViolation) {
+TEST(HighwayScene, NeighboursTtcPredictionAndViolation) {
   const Road road = three_lanes();
   Simulation sim(road, SimulationParams{});
   Vehicle ego = on_lane(road, 1, 100, 20, false);

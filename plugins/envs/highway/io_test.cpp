@@ -31,7 +31,7 @@ std::string error_of(const std::function<void()>& f) {
   return "";
 }
 
-TEST(ReplayCommand, WritesBothFilesLikeTheReference) {
+TEST(HighwayReplayCommand, WritesBothFilesLikeTheReference) {
   const fs::path out = temp_dir() / "crash.csv";
   const std::string name = "env_highway_fast_v0_seed0_crash";
   ASSERT_EQ(replay_command({"--init", reference_file(name + "_init.csv"), "--lanes", "3",
@@ -48,13 +48,13 @@ TEST(ReplayCommand, WritesBothFilesLikeTheReference) {
   testing::expect_tables_near(ref_policy, policy, ref_policy.header(), 1e-9);
 }
 
-TEST(ReplayCommand, RejectsBadArguments) {
+TEST(HighwayReplayCommand, RejectsBadArguments) {
   EXPECT_NE(error_of([] { replay_command({"--lanes", "3"}); }).find("--init"), std::string::npos);
   EXPECT_NE(error_of([] { parse_actions("0.1,0;nan,0"); }).find("item 1"), std::string::npos);
   EXPECT_NE(error_of([] { parse_actions("0.1"); }).find("item 0"), std::string::npos);
 }
 
-TEST(InitCsv, MalformedFieldNamesFileLineAndColumn) {
+TEST(HighwayInitCsv, MalformedFieldNamesFileLineAndColumn) {
   const fs::path path = temp_dir() / "bad_init.csv";
   std::ofstream(path) << "vehicle,class,x,y,heading,speed,target_speed,DELTA,timer,lane_id,"
                          "check_collisions\n"

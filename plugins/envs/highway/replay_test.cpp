@@ -52,7 +52,7 @@ ReplayOptions fast_v0(const std::string& name) {
   return o;
 }
 
-TEST(Replay, FastV0Seed0MatchesHighwayEnv) {
+TEST(HighwayReplay, FastV0Seed0MatchesHighwayEnv) {
   ReplayOptions o = fast_v0("env_highway_fast_v0_seed0");
   o.actions = parse_actions(
       "0.2,0;0.2,0;0.2,0;0.2,0;0.2,0;0,0.02;0,0.02;0,0.02;"
@@ -60,7 +60,7 @@ TEST(Replay, FastV0Seed0MatchesHighwayEnv) {
   check_episode("env_highway_fast_v0_seed0", o);
 }
 
-TEST(Replay, FastV0Seed0CrashMatchesHighwayEnv) {
+TEST(HighwayReplay, FastV0Seed0CrashMatchesHighwayEnv) {
   ReplayOptions o = fast_v0("env_highway_fast_v0_seed0_crash");
   o.actions = parse_actions("1,0");
   o.until_terminated = true;

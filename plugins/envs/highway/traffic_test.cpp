@@ -35,13 +35,13 @@ bool cuts_in_front_of_ego(bool ego_has_target_speed) {
   return false;
 }
 
-TEST(EgoQuirk, EgoWithoutTargetSpeedBlocksCutIn) { EXPECT_FALSE(cuts_in_front_of_ego(false)); }
+TEST(HighwayEgoQuirk, EgoWithoutTargetSpeedBlocksCutIn) { EXPECT_FALSE(cuts_in_front_of_ego(false)); }
 
-TEST(EgoQuirk, EgoWithTargetSpeedAllowsCutIn) { EXPECT_TRUE(cuts_in_front_of_ego(true)); }
+TEST(HighwayEgoQuirk, EgoWithTargetSpeedAllowsCutIn) { EXPECT_TRUE(cuts_in_front_of_ego(true)); }
 
 // Random scenes with equal s values and vehicles between lanes: the sorted index must give the
 // same front/rear as highway-env's list-order scan for every vehicle, lane and point.
-TEST(LaneOccupancy, SortedIndexMatchesListOrderScan) {
+TEST(HighwayLaneOccupancy, SortedIndexMatchesListOrderScan) {
   const Road road = three_lanes();
   Random random(42);
   for (int scene = 0; scene < 50; ++scene) {
@@ -68,7 +68,7 @@ TEST(LaneOccupancy, SortedIndexMatchesListOrderScan) {
 }
 
 // Dense, crash-prone traffic: the sweep and the all-pairs loop must give identical episodes.
-TEST(Collisions, SweepMatchesAllPairs) {
+TEST(HighwayCollisions, SweepMatchesAllPairs) {
   const Road road = three_lanes();
   Random random(7);
   std::vector<Vehicle> vehicles;
@@ -104,7 +104,7 @@ TEST(Collisions, SweepMatchesAllPairs) {
   EXPECT_GT(crashed, 0) << "the scene should exercise collisions";
 }
 
-TEST(Collisions, RearEndPredictsImpactAndCrashes) {
+TEST(HighwayCollisions, RearEndPredictsImpactAndCrashes) {
   const Road road = three_lanes();
   Vehicle a = on_lane(road, 1, 100, 30, false);
   Vehicle b = on_lane(road, 1, 105.5, 10, false);
