@@ -23,23 +23,30 @@ class OpGradient : public ::testing::Test {
   std::deque<ParameterD> params_;
 };
 
+// Widths 3 and 7 take the narrow (matrix-vector) and the wide (GEMM) product paths; inner
+// sizes 2 and 6 do the same for the input gradient.
 TEST_F(OpGradient, LinearWithEveryActivation) {
   for (const Activation activation :
        {Activation::kIdentity, Activation::kRelu, Activation::kLeakyRelu, Activation::kTanh,
         Activation::kSigmoid, Activation::kSoftplus}) {
-    SCOPED_TRACE(std::string(to_string(activation)));
-    ParameterD* x = input(5, 4);
-    ParameterD* w = input(4, 3);
-    ParameterD* b = input(1, 3);
-    expect_gradients_match({x, w, b}, [&](const std::vector<VarD>& v) {
-      return linear(v[0], v[1], v[2], activation, 0.1);
-    });
+    for (const auto& [in, out] : {std::pair{6, 3}, {2, 7}, {6, 7}}) {
+      SCOPED_TRACE(::testing::Message() << to_string(activation) << " " << in << "->" << out);
+      ParameterD* x = input(5, in);
+      ParameterD* w = input(in, out);
+      ParameterD* b = input(1, out);
+      expect_gradients_match({x, w, b}, [&](const std::vector<VarD>& v) {
+        return linear(v[0], v[1], v[2], activation, 0.1);
+      });
+    }
   }
 }
 
 TEST_F(OpGradient, Matmul) {
-  expect_gradients_match({input(3, 4), input(4, 2)},
-                         [](const std::vector<VarD>& v) { return matmul(v[0], v[1]); });
+  for (const auto& [inner, out] : {std::pair{6, 2}, {3, 7}, {6, 7}}) {
+    SCOPED_TRACE(::testing::Message() << inner << "x" << out);
+    expect_gradients_match({input(3, inner), input(inner, out)},
+                           [](const std::vector<VarD>& v) { return matmul(v[0], v[1]); });
+  }
 }
 
 TEST_F(OpGradient, StandaloneActivations) {

@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace mthrl::nn {
 namespace {
+
+template <typename T>
+using Chunk = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>>;
 
 std::string moment_name(std::string_view prefix, char moment, std::size_t i) {
   return fmt::format("{}/{}/{}", prefix, moment, i);
@@ -55,9 +59,6 @@ BasicAdam<T>::BasicAdam(ParameterList<T> parameters, const AdamOptions& options)
 template <typename T>
 void BasicAdam<T>::update(std::size_t index, T rate, std::int64_t update) {
   BasicParameter<T>& p = *this->parameters()[index];
-  auto w = p.value.array();
-  auto m = m_[index].array();
-  auto v = v_[index].array();
   const T beta1 = static_cast<T>(options_.beta1);
   const T beta2 = static_cast<T>(options_.beta2);
   const T decay = static_cast<T>(options_.weight_decay);
@@ -68,11 +69,20 @@ void BasicAdam<T>::update(std::size_t index, T rate, std::int64_t update) {
   const T eps = static_cast<T>(options_.eps);
   // AdamW shrinks the weights directly; classic Adam adds the L2 term to the gradient.
   const T l2 = options_.decoupled_weight_decay ? T(0) : decay;
-  if (options_.decoupled_weight_decay) w *= T(1) - rate * decay;
-  const auto g = p.grad.array() + l2 * w;
-  m = beta1 * m + (T(1) - beta1) * g;
-  v = beta2 * v + (T(1) - beta2) * g.square();
-  w -= step_size * m / (v.sqrt() * inv_sqrt_correction2 + eps);
+  const T shrink = options_.decoupled_weight_decay ? T(1) - rate * decay : T(1);
+  // Chunks small enough for L1, so that the three passes below read memory about once.
+  constexpr Eigen::Index kChunk = 512;
+  const Eigen::Index size = p.value.size();
+  for (Eigen::Index begin = 0; begin < size; begin += kChunk) {
+    const Eigen::Index n = std::min(kChunk, size - begin);
+    Chunk<T> w(p.value.data() + begin, n);
+    Chunk<T> m(m_[index].data() + begin, n);
+    Chunk<T> v(v_[index].data() + begin, n);
+    const auto g = Chunk<T>(p.grad.data() + begin, n) + l2 * w;
+    m = beta1 * m + (T(1) - beta1) * g;
+    v = beta2 * v + (T(1) - beta2) * g.square();
+    w = shrink * w - step_size * m / (v.sqrt() * inv_sqrt_correction2 + eps);
+  }
 }
 
 template <typename T>

@@ -1,9 +1,10 @@
 // linear() and matmul(): the matrix products, where nearly all the time of a train step goes.
-// Both hand Eigen's GEMM plain row-major maps and write into preallocated node buffers.
+// Both work on plain row-major maps of preallocated node buffers (products.hpp).
 
 #include "activation_kernels.hpp"
 #include "checks.hpp"
 #include "mthrl/nn/ops.hpp"
+#include "products.hpp"
 
 namespace mthrl::nn {
 namespace {
@@ -12,19 +13,33 @@ template <typename T>
 void backward_linear(BasicTape<T>& tape, BasicNode<T>& n) {
   const BasicNode<T>& x = tape.node(n.inputs[0]);
   const BasicNode<T>& w = tape.node(n.inputs[1]);
+  const bool bias_grad = tape.node(n.inputs[2]).needs_grad;
   const auto activation = static_cast<Activation>(n.option);
-  // Gradient before the activation, dz = dy * f'(y); the identity needs no pass.
+  // One pass over the rows: the gradient before the activation, dz = dy * f'(y) (the identity
+  // needs none), and its column sums into the bias gradient while the row is in cache.
   const T* dz_data = n.grad;
   if (activation != Activation::kIdentity) {
     n.scratch.resize(n.rows, n.cols);
-    detail::activation_backward(n.value, n.grad, n.scratch.data(), n.scratch.size(), activation,
-                                n.alpha);
     dz_data = n.scratch.data();
   }
+  T* db = bias_grad ? tape.grad_to_add(n.inputs[2]).data() : nullptr;
+  for (int i = 0; i < n.rows; ++i) {
+    const Eigen::Index at = static_cast<Eigen::Index>(i) * n.cols;
+    if (activation != Activation::kIdentity) {
+      detail::activation_backward(n.value + at, n.grad + at, n.scratch.data() + at, n.cols,
+                                  activation, n.alpha);
+    }
+    if (db != nullptr) {
+      detail::ArrayMap<T>(db, n.cols) += detail::ConstArrayMap<T>(dz_data + at, n.cols);
+    }
+  }
   const ConstMatrixMap<T> dz(dz_data, n.rows, n.cols);
-  if (w.needs_grad) tape.add_to_grad(n.inputs[1], x.value_map().transpose() * dz);
-  if (tape.node(n.inputs[2]).needs_grad) tape.add_to_grad(n.inputs[2], dz.colwise().sum());
-  if (x.needs_grad) tape.add_to_grad(n.inputs[0], dz * w.value_map().transpose());
+  if (w.needs_grad) {
+    detail::add_transposed_product(tape.grad_to_add(n.inputs[1]), x.value_map(), dz);
+  }
+  if (x.needs_grad) {
+    detail::add_product_transposed(tape.grad_to_add(n.inputs[0]), dz, w.value_map(), n.staging);
+  }
 }
 
 template <typename T>
@@ -32,8 +47,10 @@ void backward_matmul(BasicTape<T>& tape, BasicNode<T>& n) {
   const BasicNode<T>& a = tape.node(n.inputs[0]);
   const BasicNode<T>& b = tape.node(n.inputs[1]);
   const ConstMatrixMap<T> g = n.grad_map();
-  if (a.needs_grad) tape.add_to_grad(n.inputs[0], g * b.value_map().transpose());
-  if (b.needs_grad) tape.add_to_grad(n.inputs[1], a.value_map().transpose() * g);
+  if (a.needs_grad) {
+    detail::add_product_transposed(tape.grad_to_add(n.inputs[0]), g, b.value_map(), n.staging);
+  }
+  if (b.needs_grad) detail::add_transposed_product(tape.grad_to_add(n.inputs[1]), a.value_map(), g);
 }
 
 }  // namespace
@@ -55,8 +72,9 @@ BasicVar<T> linear(BasicVar<T> x, BasicVar<T> weight, BasicVar<T> bias, Activati
   n.option = static_cast<int>(activation);
   n.alpha = leaky_slope;
   MatrixMap<T> out(n.value, n.rows, n.cols);
-  out.noalias() = x.value() * weight.value();
-  out.rowwise() += bias.value().row(0);
+  // Start from the bias so that the product accumulates onto it: no separate bias pass.
+  out.rowwise() = bias.value().row(0);
+  detail::add_product(out, x.value(), weight.value());
   detail::activate_in_place(n.value, out.size(), activation, n.alpha);
   return y;
 }
@@ -69,7 +87,9 @@ BasicVar<T> matmul(BasicVar<T> a, BasicVar<T> b) {
   BasicTape<T>& tape = a.tape();
   const BasicVar<T> y = tape.record(a.rows(), b.cols(), &backward_matmul<T>, {a, b});
   BasicNode<T>& n = tape.mutable_node(y);
-  MatrixMap<T>(n.value, n.rows, n.cols).noalias() = a.value() * b.value();
+  MatrixMap<T> out(n.value, n.rows, n.cols);
+  out.setZero();
+  detail::add_product(out, a.value(), b.value());
   return y;
 }
 

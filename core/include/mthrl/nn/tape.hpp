@@ -88,7 +88,8 @@ struct BasicNode {
   T beta = 0;
   MatrixR<T> value_storage;
   MatrixR<T> grad_storage;
-  MatrixR<T> scratch;  // op-specific working memory kept across clear()
+  MatrixR<T> scratch;  // op-specific working memory, kept across clear()
+  MatrixR<T> staging;  // more of it
   Indices index;       // op-specific indices (gather, row max/min)
 
   ConstMatrixMap<T> value_map() const { return {value, rows, cols}; }
