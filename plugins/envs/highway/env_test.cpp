@@ -146,6 +146,32 @@ TEST(HighwayPaperScenario, TrafficAheadAndBehindAtTheConfiguredDensity) {
   for (int n : ego_lanes) EXPECT_GT(n, 0);
 }
 
+TEST(HighwayCreateRandom, SpawnsSingleFileAhead) {
+  HighwayEnvironment env(
+      config("scenario: highway_env\nhighway_env: {others_check_collisions: false}"));
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    env.reset(seed);
+    const auto vehicles = env.simulation().vehicles();
+    ASSERT_EQ(vehicles.size(), 21u);
+    EXPECT_EQ(vehicles[0].speed, 25.0);
+    EXPECT_FALSE(vehicles[0].is_idm());
+    EXPECT_FALSE(vehicles[0].has_target_speed);  // parity: the quirk is on
+    EXPECT_TRUE(vehicles[0].check_collisions);
+    for (std::size_t i = 1; i < vehicles.size(); ++i) {
+      const Vehicle& v = vehicles[i];
+      EXPECT_GT(v.x, vehicles[i - 1].x);  // each ahead of the farthest so far
+      EXPECT_GE(v.speed, 21.0);
+      EXPECT_LT(v.speed, 24.0);
+      EXPECT_EQ(v.target_speed, v.speed);
+      EXPECT_GE(v.delta, 3.5);
+      EXPECT_LT(v.delta, 4.5);
+      EXPECT_GE(v.timer, 0.0);
+      EXPECT_LT(v.timer, 1.0);
+      EXPECT_FALSE(v.check_collisions);
+    }
+  }
+}
+
 // --- Observation and reward -------------------------------------------------------------------
 
 TEST(HighwayPaperObservation, SlotsRangeAndNormalisation) {
