@@ -11,8 +11,9 @@ std::size_t encoded_size(int option_count, int points) {
 
 namespace {
 
-float scaled(double value, double scale) {
-  return static_cast<float>(std::clamp(value / scale, -1.0, 1.0));
+// value * inverse_scale clipped to [-1, 1]; reciprocals keep divisions out of the loop.
+float scaled(double value, double inverse_scale) {
+  return static_cast<float>(std::clamp(value * inverse_scale, -1.0, 1.0));
 }
 
 }  // namespace
@@ -30,16 +31,18 @@ void encode_guidance(const MotionGuidance& guidance, int option_count, int point
 
   std::fill(out.begin(), out.begin() + option_count, 0.0f);
   out[option] = 1.0f;
+  const double ix = 1.0 / options.x_scale, iy = 1.0 / options.y_scale;
+  const double ih = 1.0 / options.heading_scale;
   std::size_t i = option_count;
-  out[i++] = scaled(guidance.target.x, options.x_scale);
-  out[i++] = scaled(guidance.target.y, options.y_scale);
-  out[i++] = scaled(guidance.target.speed, options.speed_scale);
+  out[i++] = scaled(guidance.target.x, ix);
+  out[i++] = scaled(guidance.target.y, iy);
+  out[i++] = scaled(guidance.target.speed, 1.0 / options.speed_scale);
   for (int j = 0; j < points; ++j) {
     const std::size_t k = std::min<std::size_t>(j, guidance.points.size() - 1);
     const PathPoint& p = guidance.points[k];
-    out[i++] = scaled(p.x, options.x_scale);
-    out[i++] = scaled(p.y, options.y_scale);
-    out[i++] = scaled(p.heading, options.heading_scale);
+    out[i++] = scaled(p.x, ix);
+    out[i++] = scaled(p.y, iy);
+    out[i++] = scaled(p.heading, ih);
   }
 }
 

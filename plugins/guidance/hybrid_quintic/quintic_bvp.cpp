@@ -71,7 +71,8 @@ struct CurvatureCost {
       const T u(static_cast<double>(i) / samples);
       const T slope = tracking::quintic_u1(a, u) / l;
       const T second = tracking::quintic_u2(a, u) / (l * l);
-      const T excess = abs(second / pow(1.0 + slope * slope, 1.5)) - 1.0 / radius;
+      const T w = 1.0 + slope * slope;
+      const T excess = abs(second / (w * sqrt(w))) - 1.0 / radius;  // w^1.5 without pow()
       r[i] = excess > T(0.0) ? weight * radius * excess : T(0.0);
     }
     return true;

@@ -54,7 +54,8 @@ struct MTHRL_API Quintic {
   EndState state(double x) const;
 };
 
-// The unique quintic meeting `c` (six linear conditions), by an LU solve of the 6x6 system in u.
+// The unique quintic meeting `c` (six linear conditions): an LU solve of the 6x6 system in u
+// (factorised once, as it does not depend on `c`).
 // Throws std::invalid_argument unless c.length > 0 and every condition is finite.
 MTHRL_API Quintic solve_quintic(const QuinticConditions& c);
 
