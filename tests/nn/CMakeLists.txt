@@ -1,5 +1,10 @@
 mthrl_add_test(nn_test
-               SOURCES ops_gradient_test.cpp)
+               SOURCES archive_test.cpp
+                       determinism_test.cpp
+                       mlp_test.cpp
+                       ops_gradient_test.cpp
+                       optimizer_test.cpp
+                       tape_test.cpp)
 # Eigen's AVX-512 kernels trip GCC 12's -Wmaybe-uninitialized (GCC bug 105593), see
 # core/src/nn/sources.cmake.
 target_compile_options(nn_test PRIVATE -Wno-maybe-uninitialized)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mthrl/nn/ops.hpp"
+#include "random_matrix.hpp"
 
 namespace mthrl::nn::testing {
 
@@ -22,16 +23,6 @@ using ParameterD = BasicParameter<double>;
 
 // Builds the graph under test from the inputs (one Var per checked parameter, in order).
 using Graph = std::function<VarD(const std::vector<VarD>& inputs)>;
-
-inline MatrixD random_matrix(int rows, int cols, std::mt19937_64& rng, double lo = -1,
-                             double hi = 1) {
-  std::uniform_real_distribution<double> u(lo, hi);
-  MatrixD m(rows, cols);
-  for (int i = 0; i < rows; ++i) {
-    for (int j = 0; j < cols; ++j) m(i, j) = u(rng);
-  }
-  return m;
-}
 
 // Checks d/d(inputs) of sum(graph(inputs) .* weights) for random fixed weights. Relative
 // tolerance `tolerance`, absolute 1e-8 (central differences with h = 1e-6 are accurate to
@@ -47,7 +38,7 @@ inline void expect_gradients_match(const std::vector<ParameterD*>& inputs, const
   };
   const VarD out = record();
   std::mt19937_64 rng(99);
-  const MatrixD weights = random_matrix(out.rows(), out.cols(), rng);
+  const MatrixD weights = random_matrix<double>(out.rows(), out.cols(), rng);
   for (ParameterD* p : inputs) p->zero_grad();
   tape.backward(out, weights);
   std::vector<MatrixD> analytic;

@@ -15,7 +15,7 @@ class OpGradient : public ::testing::Test {
   // A parameter with uniform random entries in [lo, hi].
   ParameterD* input(int rows, int cols, double lo = -1, double hi = 1) {
     params_.emplace_back(fmt::format("x{}", params_.size()), rows, cols);
-    params_.back().value = random_matrix(rows, cols, rng_, lo, hi);
+    params_.back().value = random_matrix<double>(rows, cols, rng_, lo, hi);
     return &params_.back();
   }
 
@@ -173,7 +173,8 @@ TEST_F(OpGradient, WholeMlp) {
     ParameterD* target = input(4, 3);
     std::vector<ParameterD*> checked = {x, target};
     for (ParameterD* p : net.parameters()) {
-      p->value += random_matrix(p->value.rows(), p->value.cols(), rng, -0.1, 0.1);  // biases too
+      p->value +=
+          random_matrix<double>(p->value.rows(), p->value.cols(), rng, -0.1, 0.1);  // biases too
       checked.push_back(p);
     }
     expect_gradients_match(

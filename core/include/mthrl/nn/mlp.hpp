@@ -54,6 +54,8 @@ class MTHRL_API BasicMlp {
   const ParameterList<T>& parameters() const { return list_; }
   BasicParameter<T>& weight(int layer) { return params_.at(2 * layer); }
   BasicParameter<T>& bias(int layer) { return params_.at(2 * layer + 1); }
+  const BasicParameter<T>& weight(int layer) const { return params_.at(2 * layer); }
+  const BasicParameter<T>& bias(int layer) const { return params_.at(2 * layer + 1); }
 
   int num_layers() const { return static_cast<int>(params_.size() / 2); }
   int input_size() const { return spec_.widths.front(); }
