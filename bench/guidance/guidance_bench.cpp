@@ -75,8 +75,8 @@ void BM_Build(benchmark::State& state, const std::string& name, const std::strin
 }
 
 // One high-level segment: a fresh copy of the guidance, then 10 low-level steps of 0.1 s of
-// ego motion with update() + encode() each. The per_low_step counter is the time of one step
-// (the copy included, as a runner pays it too).
+// ego motion with update() + encode() each. One low-level step costs 1 / items_per_second (the
+// copy included, as a runner pays it too).
 void BM_UpdateEncode(benchmark::State& state, const std::string& name) {
   const auto g = make<mthrl::Guidance>(mthrl::PluginKind::kGuidance, name, "{}");
   const auto start = highway_scene();
@@ -96,8 +96,7 @@ void BM_UpdateEncode(benchmark::State& state, const std::string& name) {
       benchmark::DoNotOptimize(z.data());
     }
   }
-  state.counters["per_low_step"] = benchmark::Counter(
-      10, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(10 * state.iterations());
 }
 
 // One acting control step in the highway env (paper scenario, defaults): a hybrid guidance
