@@ -191,5 +191,15 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_THAT(help.out, HasSubstr("fixture-echo"));
 }
 
+TEST(Cli, TheReadmePluginExampleLoadsAndValidates) {
+  HostRun show = run_host(with("readme_example", {"plugins", "constant"}));
+  EXPECT_EQ(show.status, 0) << show.err;
+  EXPECT_THAT(show.out, HasSubstr("acceleration  (real, default 0, [-3, 3])"));
+  auto dir = testing::scratch_dir();
+  auto file = testing::write_file(dir / "c.yaml", "low: {plugin: constant, acceleration: 1.5}\n");
+  HostRun run = run_host(with("readme_example", {"validate", file.string()}));
+  EXPECT_EQ(run.status, 0) << run.err;
+}
+
 }  // namespace
 }  // namespace mthrl

@@ -22,7 +22,7 @@ namespace {
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
   // The temporary lives next to the destination so that rename() stays within one filesystem.
   std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
-  std::string pattern = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  std::string pattern = (dir / fmt::format(".{}.tmp.XXXXXX", path.filename().string())).string();
   int fd = ::mkstemp(pattern.data());
   if (fd < 0) fail(path, "create temporary file");
   const char* data = bytes.data();
