@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Archive : public ::testing::Test {
+class NnArchive : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
@@ -53,7 +53,7 @@ class Archive : public ::testing::Test {
   std::mt19937_64 rng_{21};
 };
 
-TEST_F(Archive, RoundTripIsBitExact) {
+TEST_F(NnArchive, RoundTripIsBitExact) {
   Mlp net(MlpSpec{.widths = {5, 7, 3}}, rng_);
   // Values that a text format would lose: signed zero, subnormals, infinities, a NaN payload.
   net.bias(0).value << -0.0f, std::numeric_limits<float>::denorm_min(),
@@ -86,7 +86,7 @@ TEST_F(Archive, RoundTripIsBitExact) {
   EXPECT_EQ(again.bytes(), first.bytes());
 }
 
-TEST_F(Archive, AdamStateResumesBitExactly) {
+TEST_F(NnArchive, AdamStateResumesBitExactly) {
   // Train 5 steps in one go, or 3, checkpoint, restore into fresh objects and train 2 more.
   const MlpSpec spec{.widths = {4, 6, 2}};
   const Matrix x = testing::random_matrix(8, 4, rng_);
@@ -129,7 +129,7 @@ TEST_F(Archive, AdamStateResumesBitExactly) {
   }
 }
 
-TEST_F(Archive, TruncatedCorruptAndForeignFiles) {
+TEST_F(NnArchive, TruncatedCorruptAndForeignFiles) {
   Mlp net(MlpSpec{.widths = {3, 4, 2}}, rng_);
   ArchiveWriter out;
   out.add_parameters("actor", net.parameters());
@@ -167,7 +167,7 @@ TEST_F(Archive, TruncatedCorruptAndForeignFiles) {
   EXPECT_EQ(error_of(load), where + "cannot open the file");
 }
 
-TEST_F(Archive, ModelMismatchesLeaveTheModelUntouched) {
+TEST_F(NnArchive, ModelMismatchesLeaveTheModelUntouched) {
   Mlp saved(MlpSpec{.widths = {3, 4, 2}}, rng_);
   ArchiveWriter out;
   out.add_parameters("actor", saved.parameters());
@@ -202,7 +202,7 @@ TEST_F(Archive, ModelMismatchesLeaveTheModelUntouched) {
             "nn archive 'policy.nnar': missing entry 'adam/steps'");
 }
 
-TEST_F(Archive, DuplicateNamesAreRefusedWhenWriting) {
+TEST_F(NnArchive, DuplicateNamesAreRefusedWhenWriting) {
   ArchiveWriter out;
   out.add_int("a", 1);
   EXPECT_THROW(out.add_int("a", 2), std::invalid_argument);

@@ -60,13 +60,13 @@ std::uint64_t short_training_run(std::uint64_t seed) {
   return hash_of(all);
 }
 
-TEST(Determinism, SameSeedSameBitsOtherSeedOtherBits) {
+TEST(NnDeterminism, SameSeedSameBitsOtherSeedOtherBits) {
   const std::uint64_t first = short_training_run(42);
   EXPECT_EQ(short_training_run(42), first);
   EXPECT_NE(short_training_run(43), first);
 }
 
-TEST(Determinism, EigenRunsOnOneThread) { EXPECT_EQ(Eigen::nbThreads(), 1); }
+TEST(NnDeterminism, EigenRunsOnOneThread) { EXPECT_EQ(Eigen::nbThreads(), 1); }
 
 }  // namespace
 }  // namespace mthrl::nn

@@ -12,7 +12,7 @@
 namespace mthrl::nn {
 namespace {
 
-TEST(MlpSpec, ErrorsNameTheFieldAndTheValue) {
+TEST(NnMlpSpec, ErrorsNameTheFieldAndTheValue) {
   std::string error;
   EXPECT_FALSE(MlpSpec{.widths = {4}}.is_valid(&error));
   EXPECT_EQ(error, "widths needs at least 2 entries (input and output), got 1");
@@ -28,7 +28,7 @@ TEST(MlpSpec, ErrorsNameTheFieldAndTheValue) {
   EXPECT_THROW(Mlp(MlpSpec{.widths = {4, 0, 2}}, rng), std::invalid_argument);
 }
 
-TEST(Mlp, LayersNamesAndShapes) {
+TEST(NnMlp, LayersNamesAndShapes) {
   std::mt19937_64 rng(1);
   Mlp net(MlpSpec{.widths = {42, 256, 128, 2}}, rng);
   EXPECT_EQ(net.num_layers(), 3);
@@ -43,7 +43,7 @@ TEST(Mlp, LayersNamesAndShapes) {
   EXPECT_TRUE(net.bias(0).value.isZero());
 }
 
-TEST(Mlp, ForwardIsTheLayersComposed) {
+TEST(NnMlp, ForwardIsTheLayersComposed) {
   std::mt19937_64 rng(2);
   Mlp net(MlpSpec{.widths = {3, 4, 2}, .output_activation = Activation::kTanh}, rng);
   net.bias(0).value.setConstant(0.1f);
@@ -56,7 +56,7 @@ TEST(Mlp, ForwardIsTheLayersComposed) {
   EXPECT_TRUE(net.forward(tape.input(x)).value().isApprox(expected, 1e-6f));
 }
 
-TEST(Mlp, CopiesAreDeepAndIndependent) {
+TEST(NnMlp, CopiesAreDeepAndIndependent) {
   std::mt19937_64 rng(3);
   Mlp net(MlpSpec{.widths = {3, 4, 2}}, rng);
   Mlp target = net;
@@ -67,7 +67,7 @@ TEST(Mlp, CopiesAreDeepAndIndependent) {
   EXPECT_FALSE(target.weight(0).value.isZero());
 }
 
-TEST(Mlp, SameSeedSameWeightsOtherSeedOthers) {
+TEST(NnMlp, SameSeedSameWeightsOtherSeedOthers) {
   std::mt19937_64 a(5);
   std::mt19937_64 b(5);
   std::mt19937_64 c(6);
@@ -79,7 +79,7 @@ TEST(Mlp, SameSeedSameWeightsOtherSeedOthers) {
   EXPECT_NE(x.parameters()[0]->value, z.parameters()[0]->value);
 }
 
-TEST(Init, OrthogonalHasOrthonormalColumnsOrRowsTimesGain) {
+TEST(NnInit, OrthogonalHasOrthonormalColumnsOrRowsTimesGain) {
   std::mt19937_64 rng(7);
   for (const auto& [rows, cols] : {std::pair{64, 16}, {16, 64}, {32, 32}}) {
     MatrixR<double> w(rows, cols);
@@ -91,7 +91,7 @@ TEST(Init, OrthogonalHasOrthonormalColumnsOrRowsTimesGain) {
   }
 }
 
-TEST(Init, XavierStaysInsideItsBound) {
+TEST(NnInit, XavierStaysInsideItsBound) {
   std::mt19937_64 rng(8);
   MatrixR<double> w(100, 50);
   initialize(w, Init{InitKind::kXavierUniform, 1.5}, rng);
@@ -101,7 +101,7 @@ TEST(Init, XavierStaysInsideItsBound) {
   EXPECT_NEAR(w.mean(), 0, 0.02);
 }
 
-TEST(Init, HeNormalHasItsStandardDeviation) {
+TEST(NnInit, HeNormalHasItsStandardDeviation) {
   std::mt19937_64 rng(9);
   MatrixR<double> w(256, 256);
   initialize(w, Init{InitKind::kHeNormal, 1.0}, rng);
@@ -111,7 +111,7 @@ TEST(Init, HeNormalHasItsStandardDeviation) {
   EXPECT_NEAR(w.mean(), 0, 0.002);
 }
 
-TEST(Init, ZerosAndNames) {
+TEST(NnInit, ZerosAndNames) {
   std::mt19937_64 rng(1);
   Matrix w = Matrix::Ones(3, 3);
   initialize(w, Init{InitKind::kZeros, 1.0}, rng);

@@ -10,7 +10,7 @@
 namespace mthrl::nn::testing {
 namespace {
 
-class OpGradient : public ::testing::Test {
+class NnOpGradient : public ::testing::Test {
  protected:
   // A parameter with uniform random entries in [lo, hi].
   ParameterD* input(int rows, int cols, double lo = -1, double hi = 1) {
@@ -25,7 +25,7 @@ class OpGradient : public ::testing::Test {
 
 // Widths 3 and 7 take the narrow (matrix-vector) and the wide (GEMM) product paths; inner
 // sizes 2 and 6 do the same for the input gradient.
-TEST_F(OpGradient, LinearWithEveryActivation) {
+TEST_F(NnOpGradient, LinearWithEveryActivation) {
   for (const Activation activation :
        {Activation::kIdentity, Activation::kRelu, Activation::kLeakyRelu, Activation::kTanh,
         Activation::kSigmoid, Activation::kSoftplus}) {
@@ -41,7 +41,7 @@ TEST_F(OpGradient, LinearWithEveryActivation) {
   }
 }
 
-TEST_F(OpGradient, Matmul) {
+TEST_F(NnOpGradient, Matmul) {
   for (const auto& [inner, out] : {std::pair{6, 2}, {3, 7}, {6, 7}}) {
     SCOPED_TRACE(::testing::Message() << inner << "x" << out);
     expect_gradients_match({input(3, inner), input(inner, out)},
@@ -49,7 +49,7 @@ TEST_F(OpGradient, Matmul) {
   }
 }
 
-TEST_F(OpGradient, StandaloneActivations) {
+TEST_F(NnOpGradient, StandaloneActivations) {
   for (const Activation activation :
        {Activation::kIdentity, Activation::kRelu, Activation::kLeakyRelu, Activation::kTanh,
         Activation::kSigmoid, Activation::kSoftplus}) {
@@ -60,32 +60,32 @@ TEST_F(OpGradient, StandaloneActivations) {
   }
 }
 
-TEST_F(OpGradient, NamedActivationsMatchActivate) {
+TEST_F(NnOpGradient, NamedActivationsMatchActivate) {
   expect_gradients_match({input(3, 3)}, [](const std::vector<VarD>& v) {
     return relu(v[0]) + leaky_relu(v[0], 0.3) + tanh(v[0]) + sigmoid(v[0]) + softplus(v[0]);
   });
 }
 
-TEST_F(OpGradient, ExpLogSquare) {
+TEST_F(NnOpGradient, ExpLogSquare) {
   expect_gradients_match({input(3, 4)}, [](const std::vector<VarD>& v) { return exp(v[0]); });
   expect_gradients_match({input(3, 4, 0.3, 3)},
                          [](const std::vector<VarD>& v) { return log(v[0]); });
   expect_gradients_match({input(3, 4)}, [](const std::vector<VarD>& v) { return square(v[0]); });
 }
 
-TEST_F(OpGradient, ClampInsideAndOutside) {
+TEST_F(NnOpGradient, ClampInsideAndOutside) {
   // Entries in [-2, 2] with bounds [-1, 1]: both the pass-through and the cut-off parts.
   expect_gradients_match({input(6, 5, -2, 2)},
                          [](const std::vector<VarD>& v) { return clamp(v[0], -1.0, 1.0); });
 }
 
-TEST_F(OpGradient, ScalarOperators) {
+TEST_F(NnOpGradient, ScalarOperators) {
   expect_gradients_match({input(3, 2)}, [](const std::vector<VarD>& v) {
     return 2.0 * v[0] - v[0] / 4.0 + (1.0 - v[0]) * 3.0 + (v[0] + 0.5) - (-v[0]) - 2.0;
   });
 }
 
-TEST_F(OpGradient, BinaryOpsWithEveryBroadcast) {
+TEST_F(NnOpGradient, BinaryOpsWithEveryBroadcast) {
   using Op = VarD (*)(VarD, VarD);
   const std::vector<std::pair<const char*, Op>> ops = {
       {"add", &add<double>}, {"sub", &sub<double>},         {"mul", &mul<double>},
@@ -101,11 +101,11 @@ TEST_F(OpGradient, BinaryOpsWithEveryBroadcast) {
   }
 }
 
-TEST_F(OpGradient, SameVarOnBothSides) {
+TEST_F(NnOpGradient, SameVarOnBothSides) {
   expect_gradients_match({input(3, 3)}, [](const std::vector<VarD>& v) { return v[0] * v[0]; });
 }
 
-TEST_F(OpGradient, ConcatSliceRepeatReshape) {
+TEST_F(NnOpGradient, ConcatSliceRepeatReshape) {
   expect_gradients_match({input(3, 2), input(3, 4)},
                          [](const std::vector<VarD>& v) { return concat_cols(v[0], v[1]); });
   expect_gradients_match({input(3, 6)},
@@ -116,7 +116,7 @@ TEST_F(OpGradient, ConcatSliceRepeatReshape) {
                          [](const std::vector<VarD>& v) { return reshape(v[0], 8, 3); });
 }
 
-TEST_F(OpGradient, GatherAndRowExtremes) {
+TEST_F(NnOpGradient, GatherAndRowExtremes) {
   Indices index(5);
   index << 2, 0, 3, 3, 1;
   expect_gradients_match({input(5, 4)},
@@ -125,13 +125,13 @@ TEST_F(OpGradient, GatherAndRowExtremes) {
   expect_gradients_match({input(5, 4)}, [](const std::vector<VarD>& v) { return row_min(v[0]); });
 }
 
-TEST_F(OpGradient, Reductions) {
+TEST_F(NnOpGradient, Reductions) {
   expect_gradients_match({input(4, 3)}, [](const std::vector<VarD>& v) { return sum(v[0]); });
   expect_gradients_match({input(4, 3)}, [](const std::vector<VarD>& v) { return mean(v[0]); });
   expect_gradients_match({input(4, 3)}, [](const std::vector<VarD>& v) { return row_sum(v[0]); });
 }
 
-TEST_F(OpGradient, Losses) {
+TEST_F(NnOpGradient, Losses) {
   expect_gradients_match({input(6, 2), input(6, 2)},
                          [](const std::vector<VarD>& v) { return mse(v[0], v[1]); });
   // Errors in [-2, 2] with delta 0.7: both the quadratic and the linear part.
@@ -139,7 +139,7 @@ TEST_F(OpGradient, Losses) {
                          [](const std::vector<VarD>& v) { return huber(v[0], v[1], 0.7); });
 }
 
-TEST_F(OpGradient, GaussianLogProb) {
+TEST_F(NnOpGradient, GaussianLogProb) {
   // Per-sample log_std (SAC) and one state-independent row (PPO).
   for (const int log_std_rows : {5, 1}) {
     SCOPED_TRACE(log_std_rows);
@@ -149,7 +149,7 @@ TEST_F(OpGradient, GaussianLogProb) {
   }
 }
 
-TEST_F(OpGradient, TanhSquashing) {
+TEST_F(NnOpGradient, TanhSquashing) {
   expect_gradients_match({input(4, 2, -3, 3)},
                          [](const std::vector<VarD>& v) { return tanh_log_det_jacobian(v[0]); });
   // Reparameterised SAC sample u = mean + exp(log_std) * noise: gradients reach mean and log_std
@@ -161,7 +161,7 @@ TEST_F(OpGradient, TanhSquashing) {
   });
 }
 
-TEST_F(OpGradient, WholeMlp) {
+TEST_F(NnOpGradient, WholeMlp) {
   for (const Activation hidden : {Activation::kTanh, Activation::kRelu, Activation::kLeakyRelu}) {
     SCOPED_TRACE(std::string(to_string(hidden)));
     std::mt19937_64 rng(3);
@@ -182,7 +182,7 @@ TEST_F(OpGradient, WholeMlp) {
   }
 }
 
-TEST_F(OpGradient, ActorThroughCritic) {
+TEST_F(NnOpGradient, ActorThroughCritic) {
   // The TD3/P-AC actor loss: -mean Q(s, mu(s)), with everything trainable.
   std::mt19937_64 rng(5);
   BasicMlp<double> actor(MlpSpec{.widths = {4, 6, 2}, .output_activation = Activation::kTanh}, rng);

@@ -17,7 +17,7 @@ using MatrixD = MatrixR<double>;
 
 MatrixD row(double a, double b) { return (MatrixD(1, 2) << a, b).finished(); }
 
-TEST(Adam, TwoStepsByHand) {
+TEST(NnAdam, TwoStepsByHand) {
   ParameterD w("w", 1, 2);
   w.value = row(1.0, -2.0);
   BasicAdam<double> adam({&w}, AdamOptions{.lr = LrSchedule::constant(0.1)});
@@ -41,7 +41,7 @@ TEST(Adam, TwoStepsByHand) {
   EXPECT_NEAR(adam.second_moment(0)(1), 0.009999, 1e-15);
 }
 
-TEST(Adam, L2AndDecoupledWeightDecay) {
+TEST(NnAdam, L2AndDecoupledWeightDecay) {
   // One step from w = 1, g = 0.5, lr 0.1, decay 0.1.
   ParameterD l2("w", 1, 1);
   l2.value(0) = 1;
@@ -61,7 +61,7 @@ TEST(Adam, L2AndDecoupledWeightDecay) {
   EXPECT_NEAR(decoupled.value(0), 0.99 - 0.1 * 0.5 / (0.5 + 1e-8), 1e-15);
 }
 
-TEST(Adam, OptionsAreValidated) {
+TEST(NnAdam, OptionsAreValidated) {
   std::string error;
   EXPECT_FALSE((AdamOptions{.beta2 = 1.0}.is_valid(&error)));
   EXPECT_EQ(error, "beta2 must be in [0, 1), got 1");
@@ -70,7 +70,7 @@ TEST(Adam, OptionsAreValidated) {
   EXPECT_THROW(Adam({}, AdamOptions{.eps = 0}), std::invalid_argument);
 }
 
-TEST(LrSchedule, ConstantAndLinearDecay) {
+TEST(NnLrSchedule, ConstantAndLinearDecay) {
   const LrSchedule constant = LrSchedule::constant(3e-4);
   EXPECT_EQ(constant.at(0), 3e-4);
   EXPECT_EQ(constant.at(1'000'000), 3e-4);
@@ -81,7 +81,7 @@ TEST(LrSchedule, ConstantAndLinearDecay) {
   EXPECT_DOUBLE_EQ(linear.at(1000), 0.25e-4);
 }
 
-TEST(Sgd, FollowsItsScheduleStepByStep) {
+TEST(NnSgd, FollowsItsScheduleStepByStep) {
   ParameterD w("w", 1, 1);
   w.value(0) = 1;
   BasicSgd<double> sgd({&w}, {.lr = LrSchedule::linear(0.1, 0.0, 2), .weight_decay = 0.5});
@@ -98,7 +98,7 @@ TEST(Sgd, FollowsItsScheduleStepByStep) {
   EXPECT_EQ(w.grad(0), 0);
 }
 
-TEST(GradClip, ScalesToTheGlobalNorm) {
+TEST(NnGradClip, ScalesToTheGlobalNorm) {
   ParameterD a("a", 1, 1);
   ParameterD b("b", 1, 1);
   a.grad(0) = 3;
@@ -111,7 +111,7 @@ TEST(GradClip, ScalesToTheGlobalNorm) {
   EXPECT_NEAR(grad_norm<double>({&a, &b}), 1, 1e-6);
 }
 
-TEST(TargetUpdate, PolyakAndHard) {
+TEST(NnTargetUpdate, PolyakAndHard) {
   ParameterD target("w", 1, 2);
   ParameterD source("w", 1, 2);
   target.value = row(1, -4);

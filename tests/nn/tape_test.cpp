@@ -28,7 +28,7 @@ struct ActorCritic {
   }
 };
 
-TEST(Tape, FrozenCriticPassesGradientsButKeepsItsOwn) {
+TEST(NnTape, FrozenCriticPassesGradientsButKeepsItsOwn) {
   ActorCritic reference;
   Tape tape;
   reference.actor.zero_grad();
@@ -54,7 +54,7 @@ TEST(Tape, FrozenCriticPassesGradientsButKeepsItsOwn) {
     EXPECT_EQ(p->grad, filled(p->grad.rows(), p->grad.cols(), 7));
 }
 
-TEST(Tape, OptimiserLeavesFrozenParametersAndTheirMomentsAlone) {
+TEST(NnTape, OptimiserLeavesFrozenParametersAndTheirMomentsAlone) {
   ActorCritic net;
   Adam adam(net.critic.parameters(), AdamOptions{});
   for (Parameter* p : net.critic.parameters()) p->grad.setOnes();
@@ -69,7 +69,7 @@ TEST(Tape, OptimiserLeavesFrozenParametersAndTheirMomentsAlone) {
   EXPECT_EQ(adam.first_moment(0), moment);
 }
 
-TEST(Tape, StopGradientBlocksItsInput) {
+TEST(NnTape, StopGradientBlocksItsInput) {
   Tape tape;
   Parameter a("a", 2, 2);
   a.value.setConstant(3);
@@ -79,7 +79,7 @@ TEST(Tape, StopGradientBlocksItsInput) {
   EXPECT_EQ(a.grad, filled(2, 2, 3));
 }
 
-TEST(Tape, VariablesHaveReadableGradients) {
+TEST(NnTape, VariablesHaveReadableGradients) {
   Tape tape;
   const Var x = tape.variable(filled(2, 3, 2));
   const Var y = square(x);
@@ -90,7 +90,7 @@ TEST(Tape, VariablesHaveReadableGradients) {
   EXPECT_THROW(c.grad(), std::logic_error);
 }
 
-TEST(Tape, SeededBackwardFeedsAModifiedGradient) {
+TEST(NnTape, SeededBackwardFeedsAModifiedGradient) {
   // Inverting gradients: read dQ/da, change it, push it back into the actor's graph.
   Tape tape;
   Parameter w("w", 1, 2);
@@ -104,7 +104,7 @@ TEST(Tape, SeededBackwardFeedsAModifiedGradient) {
   EXPECT_EQ(w.grad, expected);
 }
 
-TEST(Tape, ParameterGradientsAccumulateUntilZeroed) {
+TEST(NnTape, ParameterGradientsAccumulateUntilZeroed) {
   Tape tape;
   Parameter w("w", 1, 1);
   w.value << 2;
@@ -117,7 +117,7 @@ TEST(Tape, ParameterGradientsAccumulateUntilZeroed) {
   EXPECT_EQ(w.grad(0, 0), 0);
 }
 
-TEST(Tape, ReusesItsBuffersWhenTheGraphRepeats) {
+TEST(NnTape, ReusesItsBuffersWhenTheGraphRepeats) {
   ActorCritic net;
   Tape tape;
   std::vector<const float*> first;
@@ -136,7 +136,7 @@ TEST(Tape, ReusesItsBuffersWhenTheGraphRepeats) {
   }
 }
 
-TEST(Tape, ShapeErrorsNameTheOpAndTheShapes) {
+TEST(NnTape, ShapeErrorsNameTheOpAndTheShapes) {
   Tape tape;
   const Var a = tape.input(filled(4, 3, 1));
   const Var b = tape.input(filled(2, 3, 1));
@@ -157,7 +157,7 @@ TEST(Tape, ShapeErrorsNameTheOpAndTheShapes) {
   EXPECT_THROW(tape.backward(v), std::invalid_argument);  // not 1x1 and no seed
 }
 
-TEST(Tape, StaleAndForeignVarsAreErrors) {
+TEST(NnTape, StaleAndForeignVarsAreErrors) {
   Tape tape;
   Tape other;
   const Var a = tape.input(filled(1, 1, 1));
@@ -168,7 +168,7 @@ TEST(Tape, StaleAndForeignVarsAreErrors) {
   EXPECT_THROW(Var().value(), std::logic_error);
 }
 
-TEST(Ops, ValuesOfTheForwardPass) {
+TEST(NnOps, ValuesOfTheForwardPass) {
   Tape tape;
   Matrix q(2, 3);
   q << 1, 5, 2, -1, -3, 0;
