@@ -36,24 +36,32 @@ HighwayConfig highway_env_config(int lanes, int vehicles, int sim_frequency, boo
   return c;
 }
 
+// Every benchmark reports the same rates (the CSV reporter needs one set of columns).
+void report(benchmark::State& state, double steps, double frames, double resets,
+            double vehicle_frames) {
+  const auto rate = benchmark::Counter::kIsRate;
+  state.counters["steps_per_s"] = benchmark::Counter(steps, rate);
+  state.counters["frames_per_s"] = benchmark::Counter(frames, rate);
+  state.counters["resets_per_s"] = benchmark::Counter(resets, rate);
+  state.counters["vehicle_frames_per_s"] = benchmark::Counter(vehicle_frames, rate);
+}
+
 // Policy steps with an idle action, resetting (seed + 1) at the end of each episode.
 void run_env(benchmark::State& state, const HighwayConfig& config, double frames_per_step) {
   HighwayEnvironment env(config);
   std::vector<double> obs(env.spec().observation_size);
   const double action[2] = {0.0, 0.0};
   std::uint64_t seed = 0;
-  std::int64_t steps = 0;
+  double steps = 0, vehicle_frames = 0;
   for (auto _ : state) {
     const mthrl::StepResult r = env.step(action);
     env.observe(obs);
     benchmark::DoNotOptimize(obs.data());
     ++steps;
+    vehicle_frames += frames_per_step * static_cast<double>(env.simulation().vehicles().size());
     if (r.done()) env.reset(++seed);
   }
-  state.counters["steps_per_s"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
-  state.counters["frames_per_s"] =
-      benchmark::Counter(static_cast<double>(steps) * frames_per_step, benchmark::Counter::kIsRate);
+  report(state, steps, steps * frames_per_step, static_cast<double>(seed), vehicle_frames);
 }
 
 void BM_a_HighwayFastV0(benchmark::State& state) {
@@ -73,8 +81,7 @@ void BM_c_PaperScenarioResetOnly(benchmark::State& state) {
   HighwayEnvironment env(HighwayConfig{});
   std::uint64_t seed = 0;
   for (auto _ : state) env.reset(++seed);
-  state.counters["resets_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  report(state, 0, 0, static_cast<double>(seed), 0);
 }
 BENCHMARK(BM_c_PaperScenarioResetOnly);
 
@@ -103,17 +110,15 @@ void run_scaling(benchmark::State& state, bool brute_force) {
   params.brute_force = brute_force;
   highway::Simulation sim(road, params);
   sim.reset(vehicles);
-  std::int64_t frames = 0;
+  std::int64_t frames = 0, resets = 0;
   for (auto _ : state) {
     // Restart every 300 frames (20 s) so the traffic stays dense.
-    if (frames % 300 == 0) sim.reset(vehicles);
+    if (frames % 300 == 0) sim.reset(vehicles), ++resets;
     sim.frame(1.0 / 15);
     ++frames;
   }
-  state.counters["frames_per_s"] =
-      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
-  state.counters["vehicle_frames_per_s"] =
-      benchmark::Counter(static_cast<double>(frames) * n, benchmark::Counter::kIsRate);
+  const double f = static_cast<double>(frames);
+  report(state, f, f, static_cast<double>(resets), f * n);
 }
 
 void BM_d_Scaling(benchmark::State& state) { run_scaling(state, false); }
