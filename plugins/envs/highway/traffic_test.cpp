@@ -35,7 +35,9 @@ bool cuts_in_front_of_ego(bool ego_has_target_speed) {
   return false;
 }
 
-TEST(HighwayEgoQuirk, EgoWithoutTargetSpeedBlocksCutIn) { EXPECT_FALSE(cuts_in_front_of_ego(false)); }
+TEST(HighwayEgoQuirk, EgoWithoutTargetSpeedBlocksCutIn) {
+  EXPECT_FALSE(cuts_in_front_of_ego(false));
+}
 
 TEST(HighwayEgoQuirk, EgoWithTargetSpeedAllowsCutIn) { EXPECT_TRUE(cuts_in_front_of_ego(true)); }
 
