@@ -6,4 +6,5 @@ mthrl_add_plugin(highway KIND env
     csv_table.cpp init_csv.cpp replay.cpp
   TESTS
     replay_test.cpp dynamics_reference_test.cpp traffic_test.cpp env_test.cpp io_test.cpp
+    driving_models_test.cpp
   LIBS CLI11::CLI11)
