@@ -12,6 +12,11 @@ namespace mthrl {
 PluginObject::~PluginObject() = default;
 Env::~Env() = default;
 Policy::~Policy() = default;
+void Policy::setup(const PolicySetup&) {}
+void Policy::observe(const Transition&) {}
+UpdateStats Policy::update() { return {}; }
+void Policy::save_state(std::ostream&) const {}
+void Policy::load_state(std::istream&) {}
 Guidance::~Guidance() = default;
 Safety::~Safety() = default;
 

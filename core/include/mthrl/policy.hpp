@@ -1,31 +1,106 @@
 #pragma once
 // Policy: the interface of policy plugins (plugins/policies/*), learned or rule-based, usable at
-// either level of the hierarchy. The policies issue refines the learning side (transitions,
-// bootstrap targets, state save/load); this is the acting contract the runner relies on.
+// either level of the hierarchy.
+//
+// The runner drives a policy in four calls:
+//
+//   policy->setup(PolicySetup{...});          // once: spaces, discount, seed
+//   policy->act(observation, mode, out);      // every decision
+//   policy->observe(transition);              // every experienced transition (learners store it)
+//   policy->update();                         // after each observe(): the learner decides, from
+//                                             // its own schedule, whether and how much to train
+//
+// and, for resume, save_state()/load_state() carry EVERYTHING that changes during training
+// (networks, targets, optimiser moments, replay buffer, RNG streams, counters), so that a resumed
+// run is bit-identical to an uninterrupted one.
+//
+// Action shapes. One PolicyOutput covers every kind of action:
+//   - discrete (DQN, discrete guidance): `option`, and `q_values` for every option;
+//   - continuous (TD3, PPO, SAC, rule controllers): `continuous`, in physical units;
+//   - hybrid (P-AC): `option`, `params` = the parameters of ALL options (K blocks, one per
+//     option, laid out as in PolicySetup::option_params), and `q_values` for every option: the
+//     safety correction compares them.
 
 #include <cstdint>
+#include <functional>
+#include <iosfwd>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "mthrl/plugin.hpp"
 
 namespace mthrl {
 
-enum class ActMode { kExplore, kGreedy };
+enum class ActMode {
+  kExplore,  // training: with exploration noise / sampling
+  kGreedy,   // evaluation: deterministic
+};
 
-// What a policy outputs: a discrete option (or -1), continuous values, and, for value-based and
-// parameterized policies, Q for every option (the safety correction compares them).
+// Bounds of a vector of continuous values (low[i] <= x[i] <= high[i]).
+struct Bounds {
+  std::vector<double> low;
+  std::vector<double> high;
+  std::size_t size() const { return low.size(); }
+};
+
+// What a policy acts on and outputs, given by the runner before use.
+struct PolicySetup {
+  std::size_t observation_size = 0;
+  // Discrete options (0: no discrete part).
+  int options = 0;
+  // Hybrid actions: the parameter bounds of each option (size == options); empty otherwise.
+  std::vector<Bounds> option_params;
+  // Continuous actions: their bounds; empty for purely discrete or hybrid policies.
+  Bounds continuous;
+  std::uint64_t seed = 0;  // the policy derives all its random streams from this
+};
+
 struct PolicyOutput {
-  int option = -1;
-  std::vector<double> continuous;
-  std::vector<double> q_values;
+  int option = -1;                 // -1 when there is no discrete part
+  std::vector<double> params;      // hybrid: parameters of all options, concatenated
+  std::vector<double> continuous;  // continuous actions, physical units
+  std::vector<double> q_values;    // one per option where the policy has them
+};
+
+// One transition, as experienced. `action` is what was executed (after any safety correction).
+// For a high-level (semi-Markov) transition `steps` is the number of low-level steps it lasted,
+// so the learner discounts the bootstrap by gamma^steps.
+struct Transition {
+  std::span<const float> observation;
+  PolicyOutput action;
+  double reward = 0;
+  std::span<const float> next_observation;
+  bool terminated = false;  // no bootstrap
+  bool truncated = false;   // time limit: bootstrap, but the episode ends
+  int steps = 1;
+};
+
+// Statistics of the last update() for logs (losses, learning rates, ...); empty when no update
+// was due.
+struct UpdateStats {
+  int updates = 0;  // gradient steps taken by this call
+  std::vector<std::pair<std::string, double>> values;
 };
 
 class MTHRL_API Policy : public PluginObject {
  public:
   ~Policy() override;
 
+  // Fixes spaces and seed; called once before anything else. Throws std::invalid_argument when
+  // the policy cannot act in these spaces (e.g. a discrete-only learner given no options).
+  virtual void setup(const PolicySetup& setup);
   virtual void act(std::span<const float> observation, ActMode mode, PolicyOutput& out) = 0;
+
+  // Learning. Rule-based policies keep these defaults (they learn nothing).
+  virtual void observe(const Transition& transition);
+  virtual UpdateStats update();
+  virtual bool learns() const { return false; }
+
+  // Full training state, for bit-exact resume. The default (for stateless policies) writes and
+  // reads nothing.
+  virtual void save_state(std::ostream& out) const;
+  virtual void load_state(std::istream& in);
 };
 
 }  // namespace mthrl
