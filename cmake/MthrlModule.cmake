@@ -9,6 +9,11 @@ add_library(mthrl_flags INTERFACE)
 target_compile_features(mthrl_flags INTERFACE cxx_std_20)
 target_compile_options(mthrl_flags INTERFACE -Wall -Wextra -fvisibility=hidden
                                              -fvisibility-inlines-hidden)
+# GCC 12 reports a false -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2 and
+# above (GCC bugs 105329, 105651); it fires from inlined std::string code, not from ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(mthrl_flags INTERFACE -Wno-restrict)
+endif()
 if(MTHRL_NATIVE)
   target_compile_options(mthrl_flags INTERFACE -march=native)
 endif()

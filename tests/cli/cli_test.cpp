@@ -191,6 +191,23 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_THAT(help.out, HasSubstr("fixture-echo"));
 }
 
+// Every shipped config validates against the bundled plugins, and resolves to a config that
+// validates again (so `--resolved` output can always be fed back to the host).
+TEST(Configs, EveryShippedConfigValidates) {
+  int checked = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::filesystem::path(MTHRL_SOURCE_DIR) / "configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    auto resolved = testing::scratch_dir() / "resolved.yaml";
+    HostRun run = run_host({"validate", entry.path().string(), "--resolved", resolved.string()});
+    EXPECT_EQ(run.status, 0) << entry.path() << ": " << run.err;
+    HostRun again = run_host({"validate", resolved.string()});
+    EXPECT_EQ(again.status, 0) << entry.path() << " resolved: " << again.err;
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
+}
+
 TEST(Cli, TheReadmePluginExampleLoadsAndValidates) {
   HostRun show = run_host(with("readme_example", {"plugins", "constant"}));
   EXPECT_EQ(show.status, 0) << show.err;
