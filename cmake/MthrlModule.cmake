@@ -71,3 +71,14 @@ endfunction()
 
 # Every plugin is a dependency of this target, so building `mthrl` builds them all.
 add_custom_target(mthrl_plugins)
+
+# Adds every immediate sub-folder of the current source directory that has a CMakeLists.txt, so
+# a new area of tests or benchmarks needs no edit of its parent.
+function(mthrl_add_subdirectories)
+  file(GLOB children LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  foreach(dir IN LISTS children)
+    if(EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endfunction()
