@@ -1,0 +1,38 @@
+#include "rule_policy.hpp"
+
+#include <stdexcept>
+
+#include "mthrl/driving/math.hpp"
+
+namespace mthrl::rule {
+
+void RulePolicy::setup(const PolicySetup& setup) {
+  if (setup.options != 0 || setup.continuous.size() != 2) {
+    throw std::invalid_argument(
+        "rule: needs a continuous (steering, acceleration) action and no options, got " +
+        std::to_string(setup.continuous.size()) + " continuous values and " +
+        std::to_string(setup.options) + " options");
+  }
+  bounds_ = setup.continuous;
+}
+
+void RulePolicy::bind_scene(const DrivingScene* scene, const MotionGuidance* guidance) {
+  scene_ = scene;
+  guidance_ = guidance;
+}
+
+void RulePolicy::act(std::span<const float> /*observation*/, ActMode /*mode*/, PolicyOutput& out) {
+  if (bounds_.size() != 2) throw std::logic_error("rule: act() before setup()");
+  if (scene_ == nullptr) throw std::logic_error("rule: act() before bind_scene()");
+  const ControlCommand c = options_.controller == Controller::kPid
+                               ? pid_command(*scene_, guidance_, options_)
+                               : idm_stanley_command(*scene_, guidance_, options_);
+  out.option = -1;
+  out.params.clear();
+  out.q_values.clear();
+  out.continuous.resize(2);
+  out.continuous[0] = driving::clip(c.steering, bounds_.low[0], bounds_.high[0]);
+  out.continuous[1] = driving::clip(c.acceleration, bounds_.low[1], bounds_.high[1]);
+}
+
+}  // namespace mthrl::rule
