@@ -34,14 +34,10 @@ void libtorch_train_step(benchmark::State& state, std::vector<int> widths, int b
 
 }  // namespace
 
-void register_libtorch_benchmarks() {
-  for (const auto& widths : kShapes) {
-    for (const int batch : kBatches) {
-      benchmark::RegisterBenchmark(fmt::format("libtorch/{}/{}", shape_name(widths), batch).c_str(),
-                                   libtorch_train_step, widths, batch)
-          ->Unit(benchmark::kMicrosecond);
-    }
-  }
+void register_libtorch_benchmark(const std::vector<int>& widths, int batch) {
+  benchmark::RegisterBenchmark(fmt::format("libtorch/{}/{}", shape_name(widths), batch).c_str(),
+                               libtorch_train_step, widths, batch)
+      ->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace mthrl::nn::bench

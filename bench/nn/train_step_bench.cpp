@@ -1,16 +1,19 @@
 // One train step (forward + backward + Adam) of the nn library on one thread, against this
-// machine's Eigen GEMM peak measured in the same run and, optionally, against libtorch.
+// machine's Eigen GEMM peak and, optionally, against libtorch.
 //
-//   build-nn/bench/nn_train_step_bench [--benchmark_repetitions=5 ...]
+//   build-nn/bench/nn_train_step_bench [--benchmark_repetitions=3 ...]
 //
-// After the benchmarks it prints one line per workload: time, GFLOP/s, the fraction of the GEMM
-// peak and, with libtorch, libtorch's time divided by ours.
+// The GEMM peak is measured again right before every timed run, so that each fraction of peak
+// compares two measurements taken under the same load (the machine may be shared), and the
+// libtorch run of each workload follows ours directly for the same reason. After the
+// benchmarks, one line per workload: the fastest run, its GFLOP/s, its fraction of the peak
+// measured next to it and, with libtorch, libtorch's fastest time divided by ours.
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
+#include <time.h>
 
 #include <algorithm>
-#include <ctime>
 #include <map>
 #include <random>
 
@@ -23,43 +26,51 @@
 namespace mthrl::nn::bench {
 namespace {
 
-// CPU time of this thread, the clock of the summary (see SummaryReporter).
+// CPU time of this thread: single-threaded it equals wall time on an idle machine, and it does
+// not count the time other processes take the core away.
 double thread_seconds() {
   timespec now{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-// GFLOP/s of the best square float GEMM C = A B (row-major, Eigen, one thread), best of 5 runs.
+Matrix uniform(int rows, int cols, std::mt19937_64& rng) {
+  std::uniform_real_distribution<float> u(-1, 1);
+  Matrix m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = u(rng);
+  return m;
+}
+
+// GFLOP/s of the best of several bursts of square float GEMMs C = A B (row-major, Eigen, one
+// thread) at the sizes where Eigen is fastest.
 double measure_gemm_peak() {
+  std::mt19937_64 rng(7);
   double peak = 0;
-  for (const int n : {256, 384, 512}) {
-    const Matrix a = Matrix::Random(n, n);
-    const Matrix b = Matrix::Random(n, n);
+  for (const int n : {256, 512}) {
+    const Matrix a = uniform(n, n, rng);
+    const Matrix b = uniform(n, n, rng);
     Matrix c(n, n);
-    const int reps = std::max(4, (1 << 29) / (n * n * n));
-    for (int run = 0; run < 5; ++run) {
+    const int reps = std::max(2, (1 << 27) / (n * n * n));
+    for (int burst = 0; burst < 5; ++burst) {
       const double start = thread_seconds();
       for (int r = 0; r < reps; ++r) {
         c.noalias() = a * b;
         benchmark::DoNotOptimize(c.data());
       }
-      const double seconds = thread_seconds() - start;
-      peak = std::max(peak, 2.0 * n * n * n * reps / seconds * 1e-9);
+      peak = std::max(peak, 2.0 * n * n * n * reps / (thread_seconds() - start) * 1e-9);
     }
   }
   return peak;
 }
 
-double g_peak_gflops = 0;
-
 void mthrl_train_step(benchmark::State& state, std::vector<int> widths, int batch) {
   std::mt19937_64 rng(1);
   Mlp net(MlpSpec{.widths = widths}, rng);
   Adam adam(net.parameters(), AdamOptions{.lr = LrSchedule::constant(1e-4)});
-  const Matrix x = Matrix::Random(batch, widths.front());
-  const Matrix target = Matrix::Random(batch, widths.back());
+  const Matrix x = uniform(batch, widths.front(), rng);
+  const Matrix target = uniform(batch, widths.back(), rng);
   Tape tape;
+  const double peak = measure_gemm_peak();
   for (auto _ : state) {
     tape.clear();
     const Var loss = mse(net.forward(tape.input(x)), tape.input(target));
@@ -67,47 +78,58 @@ void mthrl_train_step(benchmark::State& state, std::vector<int> widths, int batc
     tape.backward(loss);
     adam.step();
   }
-  const double flops = train_step_flops(widths, batch) * static_cast<double>(state.iterations());
-  state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsRate);
+  const double gflop = train_step_flops(widths, batch) * 1e-9;
+  const auto iterations = static_cast<double>(state.iterations());
+  state.counters["GFLOPs"] = benchmark::Counter(gflop * iterations, benchmark::Counter::kIsRate);
   state.counters["of_peak"] =
-      benchmark::Counter(flops * 1e-9 / g_peak_gflops, benchmark::Counter::kIsRate);
+      benchmark::Counter(gflop * iterations / peak, benchmark::Counter::kIsRate);
+  state.counters["peak"] = peak;
 }
 
-// Keeps the fastest CPU time per benchmark name (over repetitions) for the summary. CPU time,
-// not wall time: single-threaded, they agree on an idle machine, and CPU time does not count
-// the time other processes on a shared machine take the core away.
+// The fastest run of each benchmark (CPU time per step) and the peak measured next to it.
+struct Best {
+  double seconds = 0;
+  double peak = 0;
+};
+
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
-      if (run.run_type != Run::RT_Iteration || run.iterations == 0) continue;
-      const double seconds = run.cpu_accumulated_time / static_cast<double>(run.iterations);
-      auto [it, inserted] = best_.emplace(run.benchmark_name(), seconds);
-      if (!inserted) it->second = std::min(it->second, seconds);
+      // Single runs, or the medians when only aggregates are reported.
+      if (run.run_type != Run::RT_Iteration && run.aggregate_name != "median") continue;
+      if (run.iterations == 0) continue;
+      const double seconds =
+          run.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      const auto peak = run.counters.find("peak");
+      const Best here{seconds, peak == run.counters.end() ? 0.0 : peak->second.value};
+      auto [it, inserted] = best_.emplace(run.run_name.str(), here);
+      if (!inserted && seconds < it->second.seconds) it->second = here;
     }
   }
-  const std::map<std::string, double>& best() const { return best_; }
+  const std::map<std::string, Best>& best() const { return best_; }
 
  private:
-  std::map<std::string, double> best_;
+  std::map<std::string, Best> best_;
 };
 
-void print_summary(const std::map<std::string, double>& best) {
-  fmt::print("\nEigen GEMM peak (float, one thread): {:.1f} GFLOP/s\n", g_peak_gflops);
-  fmt::print("{:<18} {:>5} {:>10} {:>8} {:>8} {:>12}\n", "widths", "batch", "ms/step", "GFLOP/s",
-             "of peak", "libtorch/us");
+void print_summary(const std::map<std::string, Best>& best) {
+  fmt::print("\n{:<16} {:>5} {:>9} {:>8} {:>11} {:>8} {:>12}\n", "widths", "batch", "ms/step",
+             "GFLOP/s", "GEMM peak", "of peak", "libtorch/us");
   for (const auto& widths : kShapes) {
     for (const int batch : kBatches) {
       const std::string key = fmt::format("{}/{}", shape_name(widths), batch);
       const auto ours = best.find(fmt::format("mthrl/{}", key));
       if (ours == best.end()) continue;
-      const double gflops = train_step_flops(widths, batch) / ours->second * 1e-9;
+      const double gflops = train_step_flops(widths, batch) / ours->second.seconds * 1e-9;
       const auto torch = best.find(fmt::format("libtorch/{}", key));
       const std::string ratio =
-          torch == best.end() ? "-" : fmt::format("{:.2f}", torch->second / ours->second);
-      fmt::print("{:<18} {:>5} {:>10.3f} {:>8.1f} {:>7.0f}% {:>12}\n", shape_name(widths), batch,
-                 ours->second * 1e3, gflops, 100 * gflops / g_peak_gflops, ratio);
+          torch == best.end() ? "-"
+                              : fmt::format("{:.2f}", torch->second.seconds / ours->second.seconds);
+      fmt::print("{:<16} {:>5} {:>9.3f} {:>8.1f} {:>11.1f} {:>7.0f}% {:>12}\n", shape_name(widths),
+                 batch, ours->second.seconds * 1e3, gflops, ours->second.peak,
+                 100 * gflops / ours->second.peak, ratio);
     }
   }
 }
@@ -118,17 +140,16 @@ void print_summary(const std::map<std::string, double>& best) {
 int main(int argc, char** argv) {
   using namespace mthrl::nn::bench;
   benchmark::Initialize(&argc, argv);
-  g_peak_gflops = measure_gemm_peak();
   for (const auto& widths : kShapes) {
     for (const int batch : kBatches) {
       benchmark::RegisterBenchmark(fmt::format("mthrl/{}/{}", shape_name(widths), batch).c_str(),
                                    mthrl_train_step, widths, batch)
           ->Unit(benchmark::kMicrosecond);
+#ifdef MTHRL_WITH_LIBTORCH
+      register_libtorch_benchmark(widths, batch);
+#endif
     }
   }
-#ifdef MTHRL_WITH_LIBTORCH
-  register_libtorch_benchmarks();
-#endif
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   print_summary(reporter.best());

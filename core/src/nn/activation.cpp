@@ -3,6 +3,8 @@
 #include <array>
 #include <utility>
 
+#include "name_table.hpp"
+
 namespace mthrl::nn {
 namespace {
 
@@ -17,18 +19,10 @@ constexpr std::array<std::pair<Activation, std::string_view>, 6> kNames = {{
 
 }  // namespace
 
-std::string_view to_string(Activation activation) {
-  for (const auto& [kind, name] : kNames) {
-    if (kind == activation) return name;
-  }
-  return "unknown";
-}
+std::string_view to_string(Activation activation) { return detail::name_in(kNames, activation); }
 
 std::optional<Activation> parse_activation(std::string_view name) {
-  for (const auto& [kind, known] : kNames) {
-    if (known == name) return kind;
-  }
-  return std::nullopt;
+  return detail::value_in<Activation>(kNames, name);
 }
 
 }  // namespace mthrl::nn

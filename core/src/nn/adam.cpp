@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "option_checks.hpp"
+
 namespace mthrl::nn {
 namespace {
 
@@ -19,37 +21,22 @@ std::string moment_name(std::string_view prefix, char moment, std::size_t i) {
 }  // namespace
 
 bool AdamOptions::is_valid(std::string* error) const {
-  std::string message;
-  if (!lr.is_valid(&message)) {
-    message = "lr: " + message;
-  } else if (!(beta1 >= 0 && beta1 < 1)) {
-    message = fmt::format("beta1 must be in [0, 1), got {}", beta1);
+  std::string problem = detail::lr_and_decay_problem(lr, weight_decay);
+  if (!problem.empty()) return detail::no_problem(problem, error);
+  if (!(beta1 >= 0 && beta1 < 1)) {
+    problem = fmt::format("beta1 must be in [0, 1), got {}", beta1);
   } else if (!(beta2 >= 0 && beta2 < 1)) {
-    message = fmt::format("beta2 must be in [0, 1), got {}", beta2);
+    problem = fmt::format("beta2 must be in [0, 1), got {}", beta2);
   } else if (!(std::isfinite(eps) && eps > 0)) {
-    message = fmt::format("eps must be finite and > 0, got {}", eps);
-  } else if (!(std::isfinite(weight_decay) && weight_decay >= 0)) {
-    message = fmt::format("weight_decay must be finite and >= 0, got {}", weight_decay);
-  } else {
-    return true;
+    problem = fmt::format("eps must be finite and > 0, got {}", eps);
   }
-  if (error != nullptr) *error = message;
-  return false;
+  return detail::no_problem(problem, error);
 }
-
-namespace {
-
-const AdamOptions& validated(const AdamOptions& options) {
-  std::string error;
-  if (!options.is_valid(&error)) throw std::invalid_argument("nn::AdamOptions: " + error);
-  return options;
-}
-
-}  // namespace
 
 template <typename T>
 BasicAdam<T>::BasicAdam(ParameterList<T> parameters, const AdamOptions& options)
-    : BasicOptimizer<T>(std::move(parameters), validated(options).lr), options_(options) {
+    : BasicOptimizer<T>(std::move(parameters), detail::validated(options, "nn::AdamOptions").lr),
+      options_(options) {
   for (const BasicParameter<T>* p : this->parameters()) {
     m_.push_back(MatrixR<T>::Zero(p->value.rows(), p->value.cols()));
     v_.push_back(MatrixR<T>::Zero(p->value.rows(), p->value.cols()));

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "name_table.hpp"
+
 namespace mthrl::nn {
 namespace {
 
@@ -85,18 +87,10 @@ void initialize(MatrixR<T>& weight, const Init& init, std::mt19937_64& rng) {
   throw std::invalid_argument("nn::initialize: unknown InitKind");
 }
 
-std::string_view to_string(InitKind kind) {
-  for (const auto& [k, name] : kNames) {
-    if (k == kind) return name;
-  }
-  return "unknown";
-}
+std::string_view to_string(InitKind kind) { return detail::name_in(kNames, kind); }
 
 std::optional<InitKind> parse_init(std::string_view name) {
-  for (const auto& [k, known] : kNames) {
-    if (known == name) return k;
-  }
-  return std::nullopt;
+  return detail::value_in<InitKind>(kNames, name);
 }
 
 template void initialize(MatrixR<float>&, const Init&, std::mt19937_64&);

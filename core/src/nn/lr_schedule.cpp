@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "option_checks.hpp"
+
 namespace mthrl::nn {
 
 double LrSchedule::at(std::int64_t step) const {
@@ -22,11 +24,8 @@ bool LrSchedule::is_valid(std::string* error) const {
     message = fmt::format("final learning rate must be finite and >= 0, got {}", final);
   } else if (decay_steps < 0) {
     message = fmt::format("decay_steps must be >= 0, got {}", decay_steps);
-  } else {
-    return true;
   }
-  if (error != nullptr) *error = message;
-  return false;
+  return detail::no_problem(message, error);
 }
 
 }  // namespace mthrl::nn

@@ -29,6 +29,16 @@ typename BasicTape<T>::Node& BasicTape<T>::push(int rows, int cols) {
 }
 
 template <typename T>
+typename BasicTape<T>::Var BasicTape<T>::finish(Node& n, bool needs_grad) {
+  n.needs_grad = needs_grad;
+  if (needs_grad) {
+    n.grad_storage.resize(n.rows, n.cols);  // no allocation when the shape is the last step's
+    n.grad = n.grad_storage.data();
+  }
+  return Var(this, size_ - 1, generation_);
+}
+
+template <typename T>
 void BasicTape<T>::check(Var v) const {
   if (v.tape_ != this) throw std::logic_error("nn: a Var of another tape was used");
   if (v.generation_ != generation_ || v.id_ < 0 || v.id_ >= size_) {
@@ -51,14 +61,9 @@ typename BasicTape<T>::Node& BasicTape<T>::mutable_node(Var v) {
 template <typename T>
 typename BasicTape<T>::Var BasicTape<T>::leaf(ConstMatrixRef<T> value, bool needs_grad) {
   Node& n = push(static_cast<int>(value.rows()), static_cast<int>(value.cols()));
-  n.value_storage = value;  // no allocation when the shape is the one of the last step
+  n.value_storage = value;  // no allocation when the shape is the last step's
   n.value = n.value_storage.data();
-  n.needs_grad = needs_grad;
-  if (needs_grad) {
-    n.grad_storage.resize(n.rows, n.cols);
-    n.grad = n.grad_storage.data();
-  }
-  return Var(this, size_ - 1, generation_);
+  return finish(n, needs_grad);
 }
 
 template <typename T>
@@ -96,12 +101,7 @@ typename BasicTape<T>::Var BasicTape<T>::record(int rows, int cols,
   for (Var in : inputs) n.inputs[slot++] = in.id_;
   n.value_storage.resize(rows, cols);
   n.value = n.value_storage.data();
-  n.needs_grad = needs_grad;
-  if (needs_grad) {
-    n.grad_storage.resize(rows, cols);
-    n.grad = n.grad_storage.data();
-  }
-  return Var(this, size_ - 1, generation_);
+  return finish(n, needs_grad);
 }
 
 template <typename T>
@@ -117,12 +117,7 @@ typename BasicTape<T>::Var BasicTape<T>::record_view(Var source, int rows, int c
   n.backward = backward;
   n.inputs[0] = source.id_;
   n.value = value;
-  n.needs_grad = needs_grad;
-  if (needs_grad) {
-    n.grad_storage.resize(rows, cols);
-    n.grad = n.grad_storage.data();
-  }
-  return Var(this, size_ - 1, generation_);
+  return finish(n, needs_grad);
 }
 
 template <typename T>

@@ -168,6 +168,8 @@ class MTHRL_API BasicTape {
   // A node slot with its buffers from earlier steps, metadata reset.
   Node& push(int rows, int cols);
   Var leaf(ConstMatrixRef<T> value, bool needs_grad);
+  // Gives the newest node its gradient buffer if it needs one and returns its Var.
+  Var finish(Node& node, bool needs_grad);
   void check(Var v) const;
 
   std::vector<Node> nodes_;  // nodes_[size_..] are kept for their buffers
