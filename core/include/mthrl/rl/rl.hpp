@@ -1,0 +1,15 @@
+#pragma once
+// The shared RL utilities in one include: seeded RNG streams, schedules, noise, epsilon-greedy,
+// replay buffer, n-step returns, running normalisation, target-network sync, training cadence and
+// the binary state of save_state/load_state.
+
+#include "mthrl/rl/epsilon_greedy.hpp"
+#include "mthrl/rl/n_step.hpp"
+#include "mthrl/rl/noise.hpp"
+#include "mthrl/rl/replay_buffer.hpp"
+#include "mthrl/rl/rng.hpp"
+#include "mthrl/rl/running_stats.hpp"
+#include "mthrl/rl/schedule.hpp"
+#include "mthrl/rl/state_io.hpp"
+#include "mthrl/rl/target_sync.hpp"
+#include "mthrl/rl/train_cadence.hpp"

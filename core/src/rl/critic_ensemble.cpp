@@ -1,0 +1,86 @@
+#include "mthrl/rl/critic_ensemble.hpp"
+
+#include <stdexcept>
+
+#include "mthrl/nn/ops.hpp"
+
+namespace mthrl::rl {
+
+CriticEnsemble::CriticEnsemble(int count, const nn::MlpSpec& spec, const nn::AdamOptions& adam,
+                               std::mt19937_64& init) {
+  if (count < 1) throw std::invalid_argument("rl::CriticEnsemble: count must be >= 1");
+  if (spec.widths.empty() || spec.widths.back() != 1) {
+    throw std::invalid_argument("rl::CriticEnsemble: a critic has one output");
+  }
+  online_.reserve(count);  // the parameter lists below point into the nets
+  for (int i = 0; i < count; ++i) online_.emplace_back(spec, init);
+  target_ = online_;
+  nn::ParameterList<float> all;
+  for (const nn::Mlp& net : online_) {
+    all.insert(all.end(), net.parameters().begin(), net.parameters().end());
+  }
+  adam_ = std::make_unique<nn::Adam>(all, adam);
+}
+
+void CriticEnsemble::target_min(nn::Tape& tape, const nn::Matrix& observation,
+                                const nn::Matrix& action, nn::Matrix& out) {
+  tape.clear();
+  const nn::Var x = nn::concat_cols(tape.input(observation), tape.input(action));
+  nn::Var q = target_[0].forward(x);
+  for (int i = 1; i < count(); ++i) q = nn::minimum(q, target_[i].forward(x));
+  out = q.value();
+}
+
+double CriticEnsemble::train(nn::Tape& tape, const nn::Matrix& observation,
+                             const nn::Matrix& action, const nn::Matrix& target) {
+  tape.clear();
+  const nn::Var x = nn::concat_cols(tape.input(observation), tape.input(action));
+  const nn::Var y = tape.input(target);
+  nn::Var loss = nn::mse(online_[0].forward(x), y);
+  for (int i = 1; i < count(); ++i) loss = loss + nn::mse(online_[i].forward(x), y);
+  adam_->zero_grad();
+  tape.backward(loss);
+  adam_->step();
+  return loss.value()(0, 0);
+}
+
+nn::Var CriticEnsemble::q(int i, nn::Var observation, nn::Var action) {
+  return online_.at(i).forward(nn::concat_cols(observation, action));
+}
+
+nn::Var CriticEnsemble::q_min(nn::Var observation, nn::Var action) {
+  const nn::Var x = nn::concat_cols(observation, action);
+  nn::Var q = online_[0].forward(x);
+  for (int i = 1; i < count(); ++i) q = nn::minimum(q, online_[i].forward(x));
+  return q;
+}
+
+void CriticEnsemble::set_frozen(bool frozen) {
+  for (nn::Mlp& net : online_) net.set_frozen(frozen);
+}
+
+void CriticEnsemble::sync_targets(const TargetSync& sync, std::int64_t update) {
+  for (int i = 0; i < count(); ++i) {
+    sync.after_update(update, target_[i].parameters(), online_[i].parameters());
+  }
+}
+
+void CriticEnsemble::save_state(StateWriter& out, const std::string& prefix) const {
+  for (int i = 0; i < count(); ++i) {
+    const std::string q = prefix + "/q" + std::to_string(i);
+    out.archive().add_parameters(q, online_[i].parameters());
+    out.archive().add_parameters(q + "_target", target_[i].parameters());
+  }
+  adam_->save_state(out.archive(), prefix + "/adam");
+}
+
+void CriticEnsemble::load_state(const StateReader& in, const std::string& prefix) {
+  for (int i = 0; i < count(); ++i) {
+    const std::string q = prefix + "/q" + std::to_string(i);
+    in.archive().load_parameters(q, online_[i].parameters());
+    in.archive().load_parameters(q + "_target", target_[i].parameters());
+  }
+  adam_->load_state(in.archive(), prefix + "/adam");
+}
+
+}  // namespace mthrl::rl

@@ -1,0 +1,16 @@
+# Sources of the shared RL utilities (mthrl/rl), included by core/CMakeLists.txt.
+list(APPEND MTHRL_RL_SOURCES
+     src/rl/epsilon_greedy.cpp
+     src/rl/n_step.cpp
+     src/rl/noise.cpp
+     src/rl/replay_buffer.cpp
+     src/rl/rng.cpp
+     src/rl/running_stats.cpp
+     src/rl/schedule.cpp
+     src/rl/state_io.cpp
+     src/rl/target_sync.cpp
+     src/rl/train_cadence.cpp)
+# Policy-side interfaces and helpers of the td3/ppo/sac/rule plugins.
+list(APPEND MTHRL_RL_SOURCES src/rl/scene_consumer.cpp)
+list(APPEND MTHRL_RL_SOURCES src/rl/action_scaling.cpp src/rl/bootstrap_hook.cpp
+     src/rl/critic_ensemble.cpp src/rl/tagged_replay.cpp)

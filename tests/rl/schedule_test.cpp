@@ -1,0 +1,62 @@
+#include "mthrl/rl/schedule.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mthrl/config/error.hpp"
+#include "mthrl/config/schema.hpp"
+#include "mthrl/plugin.hpp"
+
+namespace mthrl::rl {
+namespace {
+
+TEST(RlSchedule, ConstantLinearExponentialByHand) {
+  EXPECT_EQ(Schedule::constant(0.3).at(0), 0.3);
+  EXPECT_EQ(Schedule::constant(0.3).at(1'000'000), 0.3);
+  const Schedule lin = Schedule::linear(0.5, 0.01, 100);
+  EXPECT_DOUBLE_EQ(lin.at(0), 0.5);
+  EXPECT_DOUBLE_EQ(lin.at(50), 0.255);
+  EXPECT_DOUBLE_EQ(lin.at(100), 0.01);
+  EXPECT_DOUBLE_EQ(lin.at(5000), 0.01);
+  const Schedule exp = Schedule::exponential(0.2, 0.002, 100);
+  EXPECT_DOUBLE_EQ(exp.at(0), 0.2);
+  EXPECT_NEAR(exp.at(50), 0.02, 1e-15);  // geometric mean
+  EXPECT_NEAR(exp.at(100), 0.002, 1e-15);
+  EXPECT_NEAR(exp.at(200), 0.002, 1e-15);
+  EXPECT_DOUBLE_EQ(Schedule::linear(1, 0, 0).at(0), 0);  // no decay steps: final at once
+}
+
+TEST(RlSchedule, Validity) {
+  std::string error;
+  EXPECT_TRUE(Schedule::linear(1, 0, 10).is_valid(&error));
+  EXPECT_FALSE(Schedule::exponential(1, 0, 10).is_valid(&error));
+  EXPECT_NE(error.find("exponential"), std::string::npos);
+  EXPECT_FALSE(Schedule::linear(1, 0, -1).is_valid(&error));
+  EXPECT_NE(error.find("decay_steps"), std::string::npos);
+}
+
+PluginDescriptor descriptor() {
+  PluginDescriptor d;
+  d.kind = PluginKind::kPolicy;
+  d.name = "schedule_test";
+  d.keys = schedule_keys("epsilon", Schedule::linear(0.5, 0.01, 1000), "epsilon", 0, 1);
+  return d;
+}
+
+TEST(RlSchedule, KeysRoundTripThroughSettings) {
+  const PluginDescriptor d = descriptor();
+  const Schedule defaults = read_schedule(make_settings(d, "{}"), "epsilon");
+  EXPECT_EQ(defaults.kind, ScheduleKind::kLinear);
+  EXPECT_EQ(defaults.initial, 0.5);
+  EXPECT_EQ(defaults.final, 0.01);
+  EXPECT_EQ(defaults.decay_steps, 1000);
+  const Schedule set = read_schedule(
+      make_settings(d, "epsilon: {schedule: exponential, initial: 0.4, final: 0.1}"), "epsilon");
+  EXPECT_EQ(set.kind, ScheduleKind::kExponential);
+  EXPECT_EQ(set.initial, 0.4);
+  EXPECT_THROW(
+      read_schedule(make_settings(d, "epsilon: {schedule: exponential, final: 0}"), "epsilon"),
+      ConfigError);
+}
+
+}  // namespace
+}  // namespace mthrl::rl
