@@ -1,5 +1,6 @@
 mthrl_add_test(rl_test
                SOURCES epsilon_greedy_test.cpp
+                       experience_test.cpp
                        n_step_test.cpp
                        noise_test.cpp
                        replay_buffer_test.cpp

@@ -1,7 +1,9 @@
 # Sources of the shared RL utilities (mthrl/rl), included by core/CMakeLists.txt.
 list(APPEND MTHRL_RL_SOURCES
      src/rl/epsilon_greedy.cpp
+     src/rl/experience.cpp
      src/rl/n_step.cpp
+     src/rl/net_keys.cpp
      src/rl/noise.cpp
      src/rl/replay_buffer.cpp
      src/rl/rng.cpp

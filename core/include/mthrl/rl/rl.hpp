@@ -1,10 +1,13 @@
 #pragma once
 // The shared RL utilities in one include: seeded RNG streams, schedules, noise, epsilon-greedy,
-// replay buffer, n-step returns, running normalisation, target-network sync, training cadence and
-// the binary state of save_state/load_state.
+// replay buffer and the Experience that feeds it, n-step returns, running normalisation,
+// target-network sync, training cadence, network/optimiser keys and the binary state of
+// save_state/load_state.
 
 #include "mthrl/rl/epsilon_greedy.hpp"
+#include "mthrl/rl/experience.hpp"
 #include "mthrl/rl/n_step.hpp"
+#include "mthrl/rl/net_keys.hpp"
 #include "mthrl/rl/noise.hpp"
 #include "mthrl/rl/replay_buffer.hpp"
 #include "mthrl/rl/rng.hpp"
