@@ -25,8 +25,7 @@ void TaggedReplay::add(const Transition& t, std::span<const float> unit_action,
   std::copy(unit_action.begin(), unit_action.end(), row_action_.begin());
   row_action_[action_size_] = static_cast<float>(sequence / kTagBase);
   row_action_[action_size_ + 1] = static_cast<float>(sequence % kTagBase);
-  buffer_.add(t.observation, -1, row_action_, t.reward, t.next_observation, t.terminated,
-              t.steps);
+  buffer_.add(t.observation, -1, row_action_, t.reward, t.next_observation, t.terminated, t.steps);
 }
 
 void TaggedReplay::sample(int batch_size, Rng& rng, TaggedBatch& batch) const {

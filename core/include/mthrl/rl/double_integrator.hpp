@@ -62,7 +62,8 @@ inline void run_training(Policy& policy, DoubleIntegrator& env, int steps) {
   PolicyOutput out;
   std::vector<float> obs;
   for (int i = 0; i < steps; ++i) {
-    obs.assign(env.observation().begin(), env.observation().end());
+    const std::span<const float> now = env.observation();
+    obs.assign(now.begin(), now.end());
     policy.act(obs, ActMode::kExplore, out);
     const double reward = env.step(out.continuous.at(0));
     const std::span<const float> next = env.observation();

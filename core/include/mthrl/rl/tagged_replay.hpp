@@ -31,8 +31,7 @@ class MTHRL_API TaggedReplay {
 
   // Stores the transition's observations, reward, terminated flag and steps with `unit_action`
   // in place of its action (the learner's own representation of it).
-  void add(const Transition& transition, std::span<const float> unit_action,
-           std::int64_t sequence);
+  void add(const Transition& transition, std::span<const float> unit_action, std::int64_t sequence);
   void sample(int batch_size, Rng& rng, TaggedBatch& batch) const;
 
   std::int64_t size() const { return buffer_.size(); }

@@ -1,0 +1,217 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "mthrl/config/schema.hpp"
+#include "mthrl/rl/double_integrator.hpp"
+#include "td3_learner.hpp"
+
+namespace mthrl::td3 {
+namespace {
+
+constexpr std::array<double, 4> kStarts = {-1.0, -0.5, 0.5, 1.0};
+
+// Small nets and a short warm-up so that the double integrator trains in about a second.
+Td3Options small(bool ddpg = false) {
+  Td3Options o;
+  o.ddpg = ddpg;
+  o.actor_hidden = o.critic_hidden = {64, 64};
+  o.actor_lr = o.critic_lr = 1e-3;
+  o.gamma = 0.98;
+  o.batch_size = 64;
+  o.buffer_capacity = 20'000;
+  o.cadence.start = 500;
+  return o;
+}
+
+std::unique_ptr<Td3Learner> make(const Td3Options& o, std::uint64_t seed = 7) {
+  auto p = std::make_unique<Td3Learner>(o);
+  p->setup(rl::DoubleIntegrator::policy_setup(seed));
+  return p;
+}
+
+std::string state_of(const Policy& p) {
+  std::ostringstream out;
+  p.save_state(out);
+  return out.str();
+}
+
+// Doing nothing returns -31.25 averaged over the four starts (-50, -12.5, -12.5, -50); with
+// seed 7 and 6000 steps TD3 reaches -5.81 and DDPG -8.45.
+TEST(PolicyTd3, LearnsTheDoubleIntegrator) {
+  auto p = make(small());
+  rl::DoubleIntegrator env(1);
+  rl::run_training(*p, env, 6000);
+  EXPECT_GT(rl::greedy_return(*p, kStarts), -6.5);
+}
+
+TEST(PolicyTd3, DdpgModeLearnsTheDoubleIntegrator) {
+  auto p = make(small(true));
+  EXPECT_EQ(p->critics().count(), 1);
+  rl::DoubleIntegrator env(1);
+  rl::run_training(*p, env, 6000);
+  EXPECT_GT(rl::greedy_return(*p, kStarts), -9.5);
+}
+
+// Tiny nets with set weights, on observations (z, 0): mu'(z) = tanh(0.5 z + 0.1),
+// Q0'(z, a) = z + 2 a, Q1'(z, a) = 0.5 z + a + 0.3 (no hidden layers).
+constexpr std::uint64_t kTinySeed = 3;
+
+std::unique_ptr<Td3Learner> tiny(bool ddpg) {
+  Td3Options o;
+  o.ddpg = ddpg;
+  o.actor_hidden = o.critic_hidden = {};
+  o.gamma = 0.9;
+  auto p = make(o, kTinySeed);
+  p->actor_target().weight(0).value << 0.5f, 0.0f;  // 2 x 1: [z, v] -> a
+  p->actor_target().bias(0).value << 0.1f;
+  p->critics().target(0).weight(0).value << 1.0f, 0.0f, 2.0f;  // 3 x 1: [z, v, a] -> Q
+  p->critics().target(0).bias(0).value << 0.0f;
+  if (!ddpg) {
+    p->critics().target(1).weight(0).value << 0.5f, 0.0f, 1.0f;
+    p->critics().target(1).bias(0).value << 0.3f;
+  }
+  return p;
+}
+
+rl::TaggedBatch hand_batch() {
+  rl::TaggedBatch b;
+  b.rows.next_observation.resize(3, 2);
+  b.rows.next_observation << 1.0f, 0.0f, -2.0f, 0.0f, 0.4f, 0.0f;
+  b.rows.reward.resize(3, 1);
+  b.rows.reward << 1.0f, -0.5f, 2.0f;
+  b.rows.terminated.resize(3, 1);
+  b.rows.terminated << 0.0f, 0.0f, 1.0f;
+  b.rows.steps.resize(3, 1);
+  b.rows.steps << 1.0f, 3.0f, 1.0f;
+  b.sequence = {10, 11, 12};
+  return b;
+}
+
+constexpr std::array<double, 3> kZ = {1.0, -2.0, 0.4};
+constexpr std::array<double, 3> kR = {1.0, -0.5, 2.0};
+constexpr std::array<double, 3> kDiscount = {0.9, 0.9 * 0.9 * 0.9, 0.0};  // gamma^steps (1 - d)
+
+TEST(PolicyTd3, DdpgTargetMatchesHandComputation) {
+  auto p = tiny(true);
+  nn::Matrix y;
+  p->compute_targets(hand_batch(), y);
+  for (int i = 0; i < 3; ++i) {
+    const double v = kZ[i] + 2.0 * std::tanh(0.5 * kZ[i] + 0.1);
+    EXPECT_NEAR(y(i, 0), kR[i] + kDiscount[i] * v, 1e-5) << i;
+  }
+}
+
+TEST(PolicyTd3, Td3TargetSmoothsClipsAndTakesTheMinimum) {
+  auto p = tiny(false);
+  nn::Matrix y;
+  p->compute_targets(hand_batch(), y);
+  // The same noise stream as the learner's: one clipped N(0, 0.2^2) per row, clip 0.5.
+  rl::Rng noise(rl::derive_seed(kTinySeed, "target_noise"));
+  for (int i = 0; i < 3; ++i) {
+    const double e = std::clamp(0.2 * noise.normal(), -0.5, 0.5);
+    const double a = std::clamp(std::tanh(0.5 * kZ[i] + 0.1) + e, -1.0, 1.0);
+    const double v = std::min(kZ[i] + 2.0 * a, 0.5 * kZ[i] + a + 0.3);
+    EXPECT_NEAR(y(i, 0), kR[i] + kDiscount[i] * v, 1e-5) << i;
+  }
+}
+
+TEST(PolicyTd3, BootstrapHookRewritesNextObservationsAndValues) {
+  auto p = tiny(true);
+  std::vector<std::int64_t> seen;
+  rl::BootstrapHook hook;
+  // Eq. 6/14 in miniature: row 1 "ended a high-level step", its z' gets another value.
+  hook.rewrite_next_observation = [&](const rl::BootstrapBatch& b, nn::Matrix& z) {
+    seen.assign(b.transitions.begin(), b.transitions.end());
+    z(1, 0) = 0.5f;
+  };
+  // Skill-Critic-like: add a constant to row 0's value.
+  hook.rewrite_next_value = [](const rl::BootstrapBatch&, const nn::Matrix& z, nn::Matrix& v) {
+    EXPECT_EQ(z(1, 0), 0.5f);
+    v(0, 0) += 10.0f;
+  };
+  p->set_bootstrap_hook(hook);
+  nn::Matrix y;
+  p->compute_targets(hand_batch(), y);
+  EXPECT_EQ(seen, (std::vector<std::int64_t>{10, 11, 12}));
+  auto value = [](double z) { return z + 2.0 * std::tanh(0.5 * z + 0.1); };
+  EXPECT_NEAR(y(0, 0), 1.0 + 0.9 * (value(1.0) + 10.0), 1e-5);
+  EXPECT_NEAR(y(1, 0), -0.5 + 0.729 * value(0.5), 1e-5);
+}
+
+TEST(PolicyTd3, ReplayRowsCarryTheirSequenceNumberAndTruncationIsNotTerminal) {
+  auto p = make(small());
+  PolicyOutput a;
+  a.continuous = {0.25};
+  for (int k = 0; k < 5; ++k) {
+    const std::array<float, 2> z = {static_cast<float>(k), 0.0f};
+    p->observe(Transition{z, a, 0.0, z, false, /*truncated=*/true, 1});
+  }
+  EXPECT_EQ(p->observed(), 5);
+  const rl::TaggedBatch& b = p->sample_batch();
+  for (int i = 0; i < b.rows.size(); ++i) {
+    EXPECT_EQ(b.sequence[i], static_cast<std::int64_t>(b.rows.observation(i, 0)));
+    EXPECT_EQ(b.rows.terminated(i, 0), 0.0f);
+    EXPECT_EQ(b.action(i, 0), 0.25f);  // bounds [-1, 1]: the unit action is the action
+  }
+}
+
+TEST(PolicyTd3, ActorUpdateRaisesQAndLeavesTheCriticsUntouched) {
+  auto p = make(small());
+  rl::DoubleIntegrator env(1);
+  rl::run_training(*p, env, 700);  // past warm-up: critics have some shape
+  const rl::TaggedBatch batch = p->sample_batch();
+  auto q_of_actor = [&] {
+    nn::Tape tape;
+    const nn::Var z = tape.input(batch.rows.observation);
+    return nn::mean(p->critics().q(0, z, p->actor().forward(z))).value()(0, 0);
+  };
+  std::vector<nn::Matrix> before;
+  for (int i = 0; i < 2; ++i) {
+    for (const nn::Parameter* w : p->critics().online(i).parameters()) before.push_back(w->value);
+  }
+  const float q0 = q_of_actor();
+  p->train_actor(batch);
+  EXPECT_GT(q_of_actor(), q0);
+  std::size_t k = 0;
+  for (int i = 0; i < 2; ++i) {
+    for (const nn::Parameter* w : p->critics().online(i).parameters()) {
+      EXPECT_TRUE(w->value == before[k++]) << w->name;
+    }
+  }
+}
+
+TEST(PolicyTd3, ResumedTrainingIsBitIdentical) {
+  const Td3Options o = small();
+  auto straight = make(o);
+  rl::DoubleIntegrator env_a(1);
+  rl::run_training(*straight, env_a, 1500);
+
+  auto first = make(o);
+  rl::DoubleIntegrator env_b(1);
+  rl::run_training(*first, env_b, 800);
+  std::istringstream saved(state_of(*first));
+  first.reset();
+  auto resumed = make(o, 999);  // another seed: everything must come from the state
+  resumed->load_state(saved);
+  rl::run_training(*resumed, env_b, 700);
+  EXPECT_EQ(state_of(*resumed), state_of(*straight));
+}
+
+TEST(PolicyTd3, DescriptorReadsEveryKey) {
+  const Settings s = make_settings(
+      describe(),
+      "{mode: ddpg, actor_hidden: [8], critic_hidden: [8, 4], lr_final_fraction: 0.25}");
+  std::unique_ptr<PluginObject> object = describe().create(s);
+  auto& p = dynamic_cast<Td3Learner&>(*object);
+  p.setup(rl::DoubleIntegrator::policy_setup(1));
+  EXPECT_EQ(p.critics().count(), 1);
+  EXPECT_EQ(p.critics().online(0).num_layers(), 3);
+  EXPECT_EQ(p.actor().num_layers(), 2);
+  EXPECT_TRUE(p.learns());
+}
+
+}  // namespace
+}  // namespace mthrl::td3
