@@ -1,0 +1,149 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "mthrl/config/schema.hpp"
+#include "mthrl/rl/double_integrator.hpp"
+#include "sac_learner.hpp"
+
+namespace mthrl::sac {
+namespace {
+
+constexpr std::array<double, 4> kStarts = {-1.0, -0.5, 0.5, 1.0};
+
+SacOptions small() {
+  SacOptions o;
+  o.actor.widths = o.critic.widths = {64, 64};
+  o.actor_adam.lr = o.critic_adam.lr = o.alpha_adam.lr = nn::LrSchedule::constant(1e-3);
+  o.gamma = 0.98;
+  o.batch_size = 64;
+  o.buffer_capacity = 20'000;
+  o.cadence.start = 500;
+  o.initial_alpha = 0.1;
+  return o;
+}
+
+std::unique_ptr<SacLearner> make(const SacOptions& o, std::uint64_t seed = 7) {
+  auto p = std::make_unique<SacLearner>(o);
+  p->setup(rl::DoubleIntegrator::policy_setup(seed));
+  return p;
+}
+
+std::string state_of(const Policy& p) {
+  std::ostringstream out;
+  p.save_state(out);
+  return out.str();
+}
+
+// Doing nothing returns -31.25 (see td3_test.cpp); with seed 7 and 6000 steps SAC reaches -6.04.
+TEST(PolicySac, LearnsTheDoubleIntegrator) {
+  auto p = make(small());
+  rl::DoubleIntegrator env(1);
+  rl::run_training(*p, env, 6000);
+  EXPECT_GT(rl::greedy_return(*p, kStarts), -7.0);
+}
+
+// Tiny nets with set weights on observations (z, 0): actor mean 0.5 z, log-std log 0.3;
+// Q0'(z, a) = z + 2 a, Q1'(z, a) = 0.5 z + a + 0.3; alpha = 0.2.
+TEST(PolicySac, SoftTargetMatchesHandComputation) {
+  SacOptions o;
+  o.gamma = 0.9;
+  o.initial_alpha = 0.2;
+  auto p = make(o, 5);
+  p->actor().weight(0).value << 0.5f, 0.0f, 0.0f, 0.0f;  // 2 x 2: [z, v] -> [mean, log_std]
+  p->actor().bias(0).value << 0.0f, static_cast<float>(std::log(0.3));
+  p->critics().target(0).weight(0).value << 1.0f, 0.0f, 2.0f;
+  p->critics().target(0).bias(0).value << 0.0f;
+  p->critics().target(1).weight(0).value << 0.5f, 0.0f, 1.0f;
+  p->critics().target(1).bias(0).value << 0.3f;
+  rl::TaggedBatch b;
+  b.rows.next_observation.resize(2, 2);
+  b.rows.next_observation << 1.0f, 0.0f, -2.0f, 0.0f;
+  b.rows.reward.resize(2, 1);
+  b.rows.reward << 1.0f, -0.5f;
+  b.rows.terminated = nn::Matrix::Zero(2, 1);
+  b.rows.steps.resize(2, 1);
+  b.rows.steps << 1.0f, 2.0f;
+  b.sequence = {0, 1};
+  nn::Matrix y;
+  p->compute_targets(b, y);
+  rl::Rng eps(rl::derive_seed(5, "update"));  // the learner's stream, one draw per row
+  const std::array<double, 2> z = {1.0, -2.0}, r = {1.0, -0.5}, discount = {0.9, 0.81};
+  for (int i = 0; i < 2; ++i) {
+    const double e = eps.normal();
+    const double u = 0.5 * z[i] + 0.3 * e;
+    const double a = std::tanh(u);
+    const double log_pi =
+        -0.5 * e * e - std::log(0.3) - 0.5 * std::log(2 * std::numbers::pi) - std::log(1 - a * a);
+    const double v = std::min(z[i] + 2 * a, 0.5 * z[i] + a + 0.3) - 0.2 * log_pi;
+    EXPECT_NEAR(y(i, 0), r[i] + discount[i] * v, 1e-4) << i;
+  }
+}
+
+TEST(PolicySac, ActorUpdateRaisesTheSoftValueAndLeavesTheCriticsUntouched) {
+  SacOptions o = small();
+  o.auto_alpha = false;
+  auto p = make(o);
+  rl::DoubleIntegrator env(1);
+  rl::run_training(*p, env, 700);
+  const rl::TaggedBatch batch = p->sample_batch();
+  std::vector<nn::Matrix> before;
+  for (int i = 0; i < 2; ++i) {
+    for (const nn::Parameter* w : p->critics().online(i).parameters()) before.push_back(w->value);
+  }
+  // The loss returned is the one before the step; the next call's is after it (another eps
+  // draw, so compare with a margin of the same batch: two consecutive steps keep decreasing).
+  const double loss0 = p->train_actor_and_alpha(batch);
+  p->train_actor_and_alpha(batch);
+  const double loss2 = p->train_actor_and_alpha(batch);
+  EXPECT_LT(loss2, loss0);  // loss = mean(alpha log pi - min Q): the soft value rises
+  std::size_t k = 0;
+  for (int i = 0; i < 2; ++i) {
+    for (const nn::Parameter* w : p->critics().online(i).parameters()) {
+      EXPECT_TRUE(w->value == before[k++]) << w->name;
+    }
+  }
+}
+
+TEST(PolicySac, AutomaticTemperatureFallsWhenTheEntropyIsHigh) {
+  auto p = make(small());
+  rl::DoubleIntegrator env(1);
+  rl::run_training(*p, env, 600);
+  const double a0 = p->alpha();
+  const rl::TaggedBatch batch = p->sample_batch();
+  p->train_actor_and_alpha(batch);
+  // A fresh actor's log-std is about 0: entropy ~1.4 > -1 = target, so alpha decreases.
+  EXPECT_LT(p->alpha(), a0);
+}
+
+TEST(PolicySac, ResumedTrainingIsBitIdentical) {
+  const SacOptions o = small();
+  auto straight = make(o);
+  rl::DoubleIntegrator env_a(1);
+  rl::run_training(*straight, env_a, 1500);
+  auto first = make(o);
+  rl::DoubleIntegrator env_b(1);
+  rl::run_training(*first, env_b, 800);
+  std::istringstream saved(state_of(*first));
+  first.reset();
+  auto resumed = make(o, 999);
+  resumed->load_state(saved);
+  rl::run_training(*resumed, env_b, 700);
+  EXPECT_EQ(state_of(*resumed), state_of(*straight));
+}
+
+TEST(PolicySac, DescriptorReadsEveryKey) {
+  const Settings s = make_settings(describe(), "{actor: {hidden: [8]}, initial_alpha: 0.5}");
+  std::unique_ptr<PluginObject> object = describe().create(s);
+  auto& p = dynamic_cast<SacLearner&>(*object);
+  p.setup(rl::DoubleIntegrator::policy_setup(1));
+  EXPECT_EQ(p.actor().num_layers(), 2);
+  EXPECT_EQ(p.actor().output_size(), 2);  // mean and log-std
+  EXPECT_NEAR(p.alpha(), 0.5, 1e-6);
+}
+
+}  // namespace
+}  // namespace mthrl::sac
