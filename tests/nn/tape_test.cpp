@@ -90,6 +90,22 @@ TEST(NnTape, VariablesHaveReadableGradients) {
   EXPECT_THROW(c.grad(), std::logic_error);
 }
 
+TEST(NnTape, FusedLinearKeepsNoOutputGradientButActivateDoes) {
+  Tape tape;
+  Parameter w("w", 2, 2);
+  Parameter b("b", 1, 2);
+  w.value << 1, -1, 2, 0.5f;
+  const Var x = tape.input(filled(1, 2, 1));
+  const Var fused = linear(x, tape.param(w), tape.param(b), Activation::kTanh);
+  const Var split = activate(linear(x, tape.param(w), tape.param(b)), Activation::kTanh);
+  tape.backward(sum(fused) + sum(split));
+  EXPECT_THROW(fused.grad(), std::logic_error);
+  EXPECT_EQ(split.grad(), filled(1, 2, 1));
+  // Both paths gave the parameters the same gradient: w.grad = 2 x^T (1 - tanh(z)^2).
+  const Matrix z = filled(1, 2, 1) * w.value;
+  EXPECT_TRUE(w.grad.isApprox(2 * filled(2, 1, 1) * (1 - z.array().tanh().square()).matrix()));
+}
+
 TEST(NnTape, SeededBackwardFeedsAModifiedGradient) {
   // Inverting gradients: read dQ/da, change it, push it back into the actor's graph.
   Tape tape;

@@ -15,19 +15,17 @@ void backward_linear(BasicTape<T>& tape, BasicNode<T>& n) {
   const BasicNode<T>& w = tape.node(n.inputs[1]);
   const bool bias_grad = tape.node(n.inputs[2]).needs_grad;
   const auto activation = static_cast<Activation>(n.option);
-  // One pass over the rows: the gradient before the activation, dz = dy * f'(y) (the identity
-  // needs none), and its column sums into the bias gradient while the row is in cache.
+  // One pass over the rows: the gradient before the activation, dz = dy * f'(y), in place of dy
+  // (the identity needs none), and its column sums into the bias gradient while the row is in
+  // cache. In place saves a cold buffer's worth of memory traffic; dy is not kept.
   const T* dz_data = n.grad;
-  if (activation != Activation::kIdentity) {
-    n.scratch.resize(n.rows, n.cols);
-    dz_data = n.scratch.data();
-  }
+  n.grad_overwritten = activation != Activation::kIdentity;
   T* db = bias_grad ? tape.grad_to_add(n.inputs[2]).data() : nullptr;
   for (int i = 0; i < n.rows; ++i) {
     const Eigen::Index at = static_cast<Eigen::Index>(i) * n.cols;
     if (activation != Activation::kIdentity) {
-      detail::activation_backward(n.value + at, n.grad + at, n.scratch.data() + at, n.cols,
-                                  activation, n.alpha);
+      detail::activation_backward(n.value + at, n.grad + at, n.grad + at, n.cols, activation,
+                                  n.alpha);
     }
     if (db != nullptr) {
       detail::ArrayMap<T>(db, n.cols) += detail::ConstArrayMap<T>(dz_data + at, n.cols);

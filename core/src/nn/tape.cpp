@@ -22,6 +22,7 @@ typename BasicTape<T>::Node& BasicTape<T>::push(int rows, int cols) {
   n.needs_grad = false;
   n.grad_ready = false;
   n.accumulates = false;
+  n.grad_overwritten = false;
   n.option = 0;
   n.alpha = 0;
   n.beta = 0;
@@ -142,7 +143,10 @@ void BasicTape<T>::backward(Var output, ConstMatrixRef<T> seed) {
     throw std::logic_error(
         "nn::backward: the output depends on no variable or trainable parameter");
   }
-  for (int i = 0; i < size_; ++i) nodes_[i].grad_ready = nodes_[i].accumulates;
+  for (int i = 0; i < size_; ++i) {
+    nodes_[i].grad_ready = nodes_[i].accumulates;
+    nodes_[i].grad_overwritten = false;
+  }
   add_to_grad(output.id_, seed);
   for (int i = output.id_; i >= 0; --i) {
     Node& n = nodes_[i];
@@ -166,6 +170,11 @@ ConstMatrixMap<T> BasicTape<T>::grad(Var v) const {
   const Node& n = node(v);
   if (!n.needs_grad) throw std::logic_error("nn::grad: this value needs no gradient");
   if (!n.grad_ready) throw std::logic_error("nn::grad: the last backward did not reach this value");
+  if (n.grad_overwritten) {
+    throw std::logic_error(
+        "nn::grad: linear() with a fused activation keeps no output gradient; use "
+        "activate(linear(...)) to read it");
+  }
   return n.grad_map();
 }
 

@@ -81,10 +81,11 @@ struct BasicNode {
   T* value = nullptr;  // value_storage, a parameter's value, or another node's value
   T* grad = nullptr;   // grad_storage or a parameter's grad; null when !needs_grad
   bool needs_grad = false;
-  bool grad_ready = false;   // grad holds contributions of the current backward pass
-  bool accumulates = false;  // a parameter's grad: always added to, never overwritten
-  int option = 0;            // op-specific (activation kind, column offset, ...)
-  T alpha = 0;               // op-specific constants (slope, bounds, delta, ...)
+  bool grad_ready = false;        // grad holds contributions of the current backward pass
+  bool accumulates = false;       // a parameter's grad: always added to, never overwritten
+  bool grad_overwritten = false;  // backward reused grad as working memory (fused linear)
+  int option = 0;                 // op-specific (activation kind, column offset, ...)
+  T alpha = 0;                    // op-specific constants (slope, bounds, delta, ...)
   T beta = 0;
   MatrixR<T> value_storage;
   MatrixR<T> grad_storage;
@@ -126,8 +127,10 @@ class MTHRL_API BasicTape {
   int size() const { return size_; }
 
   ConstMatrixMap<T> value(Var v) const;
-  // d(output of the last backward)/d(v). Throws std::logic_error when v needs no gradient or the
-  // last backward did not reach it.
+  // d(output of the last backward)/d(v). Throws std::logic_error when v needs no gradient, the
+  // last backward did not reach it, or v is the output of a linear() with a fused activation,
+  // whose backward turns that gradient into the pre-activation one in place (use
+  // activate(linear(...)) to keep it).
   ConstMatrixMap<T> grad(Var v) const;
 
   // ---- For op implementations ----
