@@ -49,7 +49,8 @@ int validate_verb(const Registry& registry, const ValidateArgs& args) {
   }
   std::vector<std::string> parts;
   for (const auto& s : config.sections) parts.push_back(fmt::format("{}: {}", s.section, s.plugin));
-  fmt::print("{}: OK ({})\n", args.file, parts.empty() ? "no sections" : fmt::format("{}", fmt::join(parts, ", ")));
+  fmt::print("{}: OK ({})\n", args.file,
+             parts.empty() ? "no sections" : fmt::format("{}", fmt::join(parts, ", ")));
   return kExitOk;
 }
 

@@ -12,7 +12,7 @@ namespace mthrl::host {
 
 // Exit statuses of the host.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;  // the job itself failed
+inline constexpr int kExitFailure = 1;   // the job itself failed
 inline constexpr int kExitBadInput = 2;  // bad usage, config or plugin: nothing was run
 
 // Where to look for plugins, as given on the command line.

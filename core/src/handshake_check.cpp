@@ -19,9 +19,10 @@ std::string handshake_mismatch(const Handshake& plugin, const Handshake& host) {
   // The magic and ABI version come first: if they differ nothing after them can be trusted.
   if (plugin.magic != host.magic) return "not an mthrl plugin handshake (bad magic number)";
   if (plugin.abi_version != host.abi_version) {
-    return fmt::format("plugin ABI version {} (host expects {}); rebuild the plugin against "
-                       "this SDK",
-                       plugin.abi_version, host.abi_version);
+    return fmt::format(
+        "plugin ABI version {} (host expects {}); rebuild the plugin against "
+        "this SDK",
+        plugin.abi_version, host.abi_version);
   }
   // Layouts first: a size or alignment that differs is the concrete danger; the ABI markers
   // below catch what layouts cannot show (e.g. a changed name mangling).
@@ -32,11 +33,11 @@ std::string handshake_mismatch(const Handshake& plugin, const Handshake& host) {
     if (p.size != h.size) return differs(("sizeof(" + type + ")").c_str(), p.size, h.size);
     if (p.align != h.align) return differs(("alignof(" + type + ")").c_str(), p.align, h.align);
   }
-  for (std::string m : {differs("__GXX_ABI_VERSION", plugin.gxx_abi_version, host.gxx_abi_version),
-                        differs("_GLIBCXX_USE_CXX11_ABI", plugin.cxx11_string_abi,
-                                host.cxx11_string_abi),
-                        differs("EIGEN_MAX_ALIGN_BYTES", plugin.eigen_max_align_bytes,
-                                host.eigen_max_align_bytes)}) {
+  for (std::string m :
+       {differs("__GXX_ABI_VERSION", plugin.gxx_abi_version, host.gxx_abi_version),
+        differs("_GLIBCXX_USE_CXX11_ABI", plugin.cxx11_string_abi, host.cxx11_string_abi),
+        differs("EIGEN_MAX_ALIGN_BYTES", plugin.eigen_max_align_bytes,
+                host.eigen_max_align_bytes)}) {
     if (!m.empty()) return m;
   }
   // The compiler string itself is informational: equal ABI markers and layouts are what count.

@@ -9,9 +9,9 @@
 #include <cstring>
 #include <set>
 
+#include "handshake_check.hpp"
 #include "mthrl/config/error.hpp"
 #include "mthrl/config/suggest.hpp"
-#include "handshake_check.hpp"
 
 namespace mthrl {
 
@@ -53,13 +53,13 @@ void check_descriptor(const fs::path& file, const PluginDescriptor& d) {
   std::set<std::string> seen;
   for (const auto& key : d.keys) {
     if (!seen.insert(key.name()).second) {
-      throw PluginError(file, fmt::format("plugin '{}' declares key '{}' twice", d.name,
-                                          key.name()));
+      throw PluginError(file,
+                        fmt::format("plugin '{}' declares key '{}' twice", d.name, key.name()));
     }
     std::string problem = key.check(key.default_value());
     if (!problem.empty()) {
-      throw PluginError(file, fmt::format("plugin '{}': default of key '{}' {}", d.name,
-                                          key.name(), problem));
+      throw PluginError(
+          file, fmt::format("plugin '{}': default of key '{}' {}", d.name, key.name(), problem));
     }
   }
 }
@@ -137,11 +137,11 @@ void Registry::load(const fs::path& file) {
     throw PluginError(file, "cannot load library: " + loader_message(e.what(), file));
   }
   if (!plugin->library->has("mthrl_plugin")) {
-    throw PluginError(file, "no plugin descriptor: the library exports no 'mthrl_plugin' "
-                            "(is MTHRL_PLUGIN(...) missing?)");
+    throw PluginError(file,
+                      "no plugin descriptor: the library exports no 'mthrl_plugin' "
+                      "(is MTHRL_PLUGIN(...) missing?)");
   }
-  const PluginEntry* entry =
-      plugin->library->get_alias<const PluginEntry*()>("mthrl_plugin")();
+  const PluginEntry* entry = plugin->library->get_alias<const PluginEntry*()>("mthrl_plugin")();
   if (entry == nullptr) throw PluginError(file, "'mthrl_plugin' returned no entry");
   std::string mismatch = handshake_mismatch(entry->handshake, host_handshake());
   if (!mismatch.empty()) throw PluginError(file, "incompatible build: " + mismatch);
@@ -186,11 +186,11 @@ const PluginInfo& Registry::find(PluginKind kind, const std::string& name) const
       if (plugin->info.descriptor->kind == kind) names.push_back(plugin->info.descriptor->name);
     }
     std::string hint = closest_match(name, names);
-    throw std::runtime_error(fmt::format(
-        "no {} plugin named '{}'{}", to_string(kind), name,
-        !hint.empty()    ? fmt::format("; did you mean '{}'?", hint)
-        : names.empty() ? fmt::format(" (no {} plugin is installed)", to_string(kind))
-                        : fmt::format(" (available: {})", fmt::join(names, ", "))));
+    throw std::runtime_error(
+        fmt::format("no {} plugin named '{}'{}", to_string(kind), name,
+                    !hint.empty()   ? fmt::format("; did you mean '{}'?", hint)
+                    : names.empty() ? fmt::format(" (no {} plugin is installed)", to_string(kind))
+                                    : fmt::format(" (available: {})", fmt::join(names, ", "))));
   }
   return it->second->info;
 }
@@ -214,8 +214,8 @@ std::shared_ptr<PluginObject> Registry::create_object(PluginKind kind, const std
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
-    throw PluginError(info.file, fmt::format("{} plugin '{}' failed to create: {}",
-                                             to_string(kind), name, e.what()));
+    throw PluginError(info.file, fmt::format("{} plugin '{}' failed to create: {}", to_string(kind),
+                                             name, e.what()));
   } catch (...) {
     throw PluginError(info.file, fmt::format("{} plugin '{}' failed to create: unknown exception",
                                              to_string(kind), name));
@@ -225,8 +225,7 @@ std::shared_ptr<PluginObject> Registry::create_object(PluginKind kind, const std
                       fmt::format("{} plugin '{}' returned no object", to_string(kind), name));
   }
   // The deleter owns a reference to the library: the object's code stays mapped while it lives.
-  return std::shared_ptr<PluginObject>(object.release(),
-                                       [library](PluginObject* p) { delete p; });
+  return std::shared_ptr<PluginObject>(object.release(), [library](PluginObject* p) { delete p; });
 }
 
 }  // namespace mthrl

@@ -14,9 +14,9 @@
 namespace mthrl {
 namespace {
 
+using testing::fixture_dir;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-using testing::fixture_dir;
 
 struct HostRun {
   int status = -1;
@@ -53,11 +53,14 @@ HostRun run_host(const std::vector<std::string>& args) {
 
 // The plugin-dir arguments for one fixture case.
 std::vector<std::string> with(const std::string& fixture, std::vector<std::string> args) {
-  args.insert(args.begin(), {"--no-default-plugins", "--plugin-dir", fixture_dir(fixture).string()});
+  args.insert(args.begin(),
+              {"--no-default-plugins", "--plugin-dir", fixture_dir(fixture).string()});
   return args;
 }
 
-int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+int lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
 
 TEST(Cli, PluginsListsKindNameVersionSummary) {
   HostRun run = run_host(with("good", {"plugins"}));
@@ -142,8 +145,8 @@ TEST(Cli, ValidateReportsABadOverride) {
 TEST(Cli, ValidateWritesAndPrintsTheResolvedConfig) {
   auto dir = testing::scratch_dir();
   auto file = testing::write_file(dir / "c.yaml", "low:\n  plugin: fixture\n  lanes: 2\n");
-  HostRun run = run_host(
-      with("good", {"validate", file.string(), "--print", "--resolved", (dir / "r.yaml").string()}));
+  HostRun run = run_host(with(
+      "good", {"validate", file.string(), "--print", "--resolved", (dir / "r.yaml").string()}));
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("lanes: 2"));
   EXPECT_THAT(run.out, HasSubstr("collision: -1"));
@@ -153,8 +156,9 @@ TEST(Cli, ValidateWritesAndPrintsTheResolvedConfig) {
 TEST(Cli, ValidateMissingFile) {
   HostRun run = run_host(with("good", {"validate", "/no/such.yaml"}));
   EXPECT_EQ(run.status, 2);
-  EXPECT_EQ(run.err, "mthrl: config error: /no/such.yaml: cannot read config file "
-                     "'/no/such.yaml': no such file\n");
+  EXPECT_EQ(run.err,
+            "mthrl: config error: /no/such.yaml: cannot read config file "
+            "'/no/such.yaml': no such file\n");
 }
 
 TEST(Cli, PluginCommandsReceiveTheirArguments) {
@@ -195,8 +199,8 @@ TEST(Cli, VersionAndHelp) {
 // validates again (so `--resolved` output can always be fed back to the host).
 TEST(Configs, EveryShippedConfigValidates) {
   int checked = 0;
-  for (const auto& entry :
-       std::filesystem::recursive_directory_iterator(std::filesystem::path(MTHRL_SOURCE_DIR) / "configs")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::filesystem::path(MTHRL_SOURCE_DIR) / "configs")) {
     if (entry.path().extension() != ".yaml") continue;
     auto resolved = testing::scratch_dir() / "resolved.yaml";
     HostRun run = run_host({"validate", entry.path().string(), "--resolved", resolved.string()});

@@ -15,8 +15,8 @@ TEST_F(ComposerTest, IncludedFilesAreABaseThatTheIncluderOverrides) {
   auto method = write("method.yaml", "include: [base.yaml, more.yaml]\nhigh:\n  value: 0.9\n");
   ExperimentConfig config = validate(method);
   const Settings& s = config.find("high")->settings;
-  EXPECT_EQ(s.integer("lanes"), 4);     // more.yaml over base.yaml
-  EXPECT_EQ(s.real("value"), 0.9);      // the includer over both
+  EXPECT_EQ(s.integer("lanes"), 4);  // more.yaml over base.yaml
+  EXPECT_EQ(s.real("value"), 0.9);   // the includer over both
   EXPECT_EQ(s.string("mode"), "exact");
   EXPECT_EQ(s.where("lanes").file, (dir_ / "more.yaml").string());
 }
@@ -44,8 +44,8 @@ TEST_F(ComposerTest, AMissingIncludePointsAtTheIncludeEntry) {
   EXPECT_EQ(e.where().file, file.string());
   EXPECT_EQ(e.where().line, 3);
   EXPECT_EQ(e.where().column, 5);
-  EXPECT_EQ(e.message(), "cannot read config file '" + (dir_ / "nope.yaml").string() +
-                             "': no such file");
+  EXPECT_EQ(e.message(),
+            "cannot read config file '" + (dir_ / "nope.yaml").string() + "': no such file");
 }
 
 TEST_F(ComposerTest, AnIncludeCycleIsAnError) {
@@ -61,9 +61,8 @@ TEST_F(ComposerTest, AnIncludeCycleIsAnError) {
 
 TEST_F(ComposerTest, AMissingTopLevelFile) {
   ConfigError e = error_of(dir_ / "absent.yaml");
-  EXPECT_EQ(std::string(e.what()),
-            (dir_ / "absent.yaml").string() + ": cannot read config file '" +
-                (dir_ / "absent.yaml").string() + "': no such file");
+  EXPECT_EQ(std::string(e.what()), (dir_ / "absent.yaml").string() + ": cannot read config file '" +
+                                       (dir_ / "absent.yaml").string() + "': no such file");
 }
 
 TEST_F(ComposerTest, SetOverridesWinAndCreateSections) {
@@ -85,7 +84,8 @@ TEST_F(ComposerTest, SetErrorsPointAtTheArgument) {
             "2:12: high.lanes: must be >= 1, got 0");
   EXPECT_EQ(error_at(cfg, {"high.lnes=2"}),
             "1:1: high.lnes: unknown key for policy plugin 'fixture'; did you mean 'lanes'?");
-  EXPECT_EQ(error_at(cfg, {"high.widths=[1,x]"}), "1:13: high.widths: expected an integer, got 'x'");
+  EXPECT_EQ(error_at(cfg, {"high.widths=[1,x]"}),
+            "1:13: high.widths: expected an integer, got 'x'");
   EXPECT_EQ(error_at(cfg, {"high.lanes"}), "1:1: : expected KEY.PATH=VALUE, got 'high.lanes'");
   EXPECT_EQ(error_at(cfg, {"high..lanes=1"}), "1:1: high..lanes: empty name in key path");
   EXPECT_EQ(error_at(cfg, {"high.plugin.x=1"}),

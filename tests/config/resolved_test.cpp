@@ -45,7 +45,8 @@ TEST_F(ResolvedTest, WritingReplacesTheFileAtomically) {
   EXPECT_EQ(text.str().rfind("low:", 0), 0u);
   // No temporary file is left behind.
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir_)) files += entry.is_regular_file();
+  for (const auto& entry : std::filesystem::directory_iterator(dir_))
+    files += entry.is_regular_file();
   EXPECT_EQ(files, 2);
 }
 

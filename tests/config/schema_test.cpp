@@ -95,7 +95,8 @@ TEST_F(SchemaTest, WrongTypes) {
             "3:10: high.lanes: expected an integer, got 'three'");
   EXPECT_EQ(error_at(head + "  lanes: 2.5\n"), "3:10: high.lanes: expected an integer, got '2.5'");
   EXPECT_EQ(error_at(head + "  lanes: '3'\n"), "3:10: high.lanes: expected an integer, got '3'");
-  EXPECT_EQ(error_at(head + "  verbose: 1\n"), "3:12: high.verbose: expected true or false, got '1'");
+  EXPECT_EQ(error_at(head + "  verbose: 1\n"),
+            "3:12: high.verbose: expected true or false, got '1'");
   EXPECT_EQ(error_at(head + "  value: fast\n"), "3:10: high.value: expected a number, got 'fast'");
   EXPECT_EQ(error_at(head + "  value: .nan\n"), "3:10: high.value: expected a number, got '.nan'");
   EXPECT_EQ(error_at(head + "  widths: 64\n"), "3:11: high.widths: expected a list, got '64'");

@@ -2,10 +2,9 @@
 
 #include "mthrl/registry.hpp"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <fmt/format.h>
 
 #include <cstdlib>
 
@@ -15,14 +14,13 @@
 namespace mthrl {
 namespace {
 
+using testing::fixture_dir;
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
-using testing::fixture_dir;
 
 Registry::Options only(std::vector<std::filesystem::path> dirs) {
-  return Registry::Options{.plugin_dirs = std::move(dirs),
-                           .use_environment = false,
-                           .use_default_dir = false};
+  return Registry::Options{
+      .plugin_dirs = std::move(dirs), .use_environment = false, .use_default_dir = false};
 }
 
 // The PluginError discover() throws for a directory holding one bad fixture.
@@ -98,7 +96,8 @@ TEST(Registry, RejectsAnotherAbiVersion) {
 TEST(Registry, RejectsAWrongTypeSize) {
   PluginError e = discover_error("wrong_size");
   EXPECT_EQ(e.file().filename(), "mthrl_policy_wrongsize.so");
-  EXPECT_EQ(e.reason(), "incompatible build: sizeof(std::string) is 8 in the plugin, 32 in the host");
+  EXPECT_EQ(e.reason(),
+            "incompatible build: sizeof(std::string) is 8 in the plugin, 32 in the host");
 }
 
 TEST(Registry, RejectsAWrongEigenAlignment) {

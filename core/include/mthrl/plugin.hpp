@@ -12,7 +12,8 @@
 //   - the ABI version of this header;
 //   - the compiler's C++ ABI (__GXX_ABI_VERSION, the std::string ABI) and name;
 //   - EIGEN_MAX_ALIGN_BYTES;
-//   - sizeof/alignof of the types that cross the boundary (std::string, std::vector, Settings, ...).
+//   - sizeof/alignof of the types that cross the boundary (std::string, std::vector, Settings,
+//   ...).
 // All are evaluated inside the plugin's translation unit by the macro, so they describe how the
 // plugin was really compiled.
 
@@ -99,15 +100,14 @@ struct PluginEntry {
 #define MTHRL_STRINGIFY(x) MTHRL_STRINGIFY_IMPL(x)
 #define MTHRL_LAYOUT(T) \
   ::mthrl::TypeLayout { #T, sizeof(T), alignof(T) }
-#define MTHRL_HANDSHAKE                                                                       \
-  ::mthrl::Handshake {                                                                        \
-    ::mthrl::kHandshakeMagic, ::mthrl::kAbiVersion, __GXX_ABI_VERSION,                        \
-        _GLIBCXX_USE_CXX11_ABI, EIGEN_MAX_ALIGN_BYTES, "GCC " __VERSION__,                   \
-    {                                                                                         \
-      MTHRL_LAYOUT(std::string), MTHRL_LAYOUT(std::vector<double>),                           \
-          MTHRL_LAYOUT(std::function<void()>), MTHRL_LAYOUT(::mthrl::Settings),               \
-          MTHRL_LAYOUT(::mthrl::PluginDescriptor), MTHRL_LAYOUT(Eigen::Vector4d)              \
-    }                                                                                         \
+#define MTHRL_HANDSHAKE                                                                        \
+  ::mthrl::Handshake {                                                                         \
+    ::mthrl::kHandshakeMagic, ::mthrl::kAbiVersion, __GXX_ABI_VERSION, _GLIBCXX_USE_CXX11_ABI, \
+        EIGEN_MAX_ALIGN_BYTES, "GCC " __VERSION__, {                                           \
+      MTHRL_LAYOUT(std::string), MTHRL_LAYOUT(std::vector<double>),                            \
+          MTHRL_LAYOUT(std::function<void()>), MTHRL_LAYOUT(::mthrl::Settings),                \
+          MTHRL_LAYOUT(::mthrl::PluginDescriptor), MTHRL_LAYOUT(Eigen::Vector4d)               \
+    }                                                                                          \
   }
 
 // The host's handshake, compiled into libmthrl_core with the shared flags.
@@ -116,9 +116,9 @@ MTHRL_API const Handshake& host_handshake();
 }  // namespace mthrl
 
 // Exports the plugin entry. `describe` is a function `const mthrl::PluginDescriptor& describe()`.
-#define MTHRL_PLUGIN(describe)                                                           \
-  namespace mthrl_plugin_detail {                                                        \
-  const ::mthrl::PluginEntry kEntry{MTHRL_HANDSHAKE, &describe};                         \
-  const ::mthrl::PluginEntry* entry() { return &kEntry; }                                \
-  }                                                                                      \
+#define MTHRL_PLUGIN(describe)                                   \
+  namespace mthrl_plugin_detail {                                \
+  const ::mthrl::PluginEntry kEntry{MTHRL_HANDSHAKE, &describe}; \
+  const ::mthrl::PluginEntry* entry() { return &kEntry; }        \
+  }                                                              \
   BOOST_DLL_ALIAS(mthrl_plugin_detail::entry, mthrl_plugin)

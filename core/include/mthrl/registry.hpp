@@ -54,8 +54,8 @@ class MTHRL_API Registry {
   enum class Lifetime { kPinned, kRefCounted };
   struct Options {
     std::vector<std::filesystem::path> plugin_dirs{};  // searched first, in order
-    bool use_environment = true;                      // read MTHRL_PLUGIN_PATH
-    bool use_default_dir = true;                      // <exe>/../lib/mthrl/plugins
+    bool use_environment = true;                       // read MTHRL_PLUGIN_PATH
+    bool use_default_dir = true;                       // <exe>/../lib/mthrl/plugins
     Lifetime lifetime = Lifetime::kPinned;
   };
 

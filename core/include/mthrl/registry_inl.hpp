@@ -23,9 +23,9 @@ std::shared_ptr<T> Registry::create(const std::string& name, const Settings& set
   std::shared_ptr<PluginObject> object = create_object(kind_of<T>(), name, settings);
   std::shared_ptr<T> typed = std::dynamic_pointer_cast<T>(object);
   if (!typed) {
-    throw PluginError(find(kind_of<T>(), name).file,
-                      std::string("factory made an object that is not a ") +
-                          to_string(kind_of<T>()));
+    throw PluginError(
+        find(kind_of<T>(), name).file,
+        std::string("factory made an object that is not a ") + to_string(kind_of<T>()));
   }
   return typed;
 }

@@ -93,8 +93,8 @@ KeySpec KeySpec::choice(std::string name, std::string default_value,
   bool found = false;
   for (const auto& c : spec.choices_) found = found || c == default_value;
   if (!found) {
-    throw std::logic_error(fmt::format("key '{}': default '{}' is not among its choices",
-                                       spec.name_, default_value));
+    throw std::logic_error(
+        fmt::format("key '{}': default '{}' is not among its choices", spec.name_, default_value));
   }
   return spec;
 }
@@ -158,12 +158,14 @@ std::string KeySpec::check(const Value& value) const {
   for (double v : numbers_of(value)) {
     if (std::isnan(v)) return "must be a number, got nan";
     if (lower_ && (lower_->exclusive ? !(v > lower_->value) : !(v >= lower_->value))) {
-      return fmt::format("must be {} {}, got {}", lower_->exclusive ? ">" : ">=",
-                         format_number(lower_->value), format_number(v));
+      return fmt::format("must be {} {}, got {}",
+                         lower_->exclusive ? ">" : ">=", format_number(lower_->value),
+                         format_number(v));
     }
     if (upper_ && (upper_->exclusive ? !(v < upper_->value) : !(v <= upper_->value))) {
-      return fmt::format("must be {} {}, got {}", upper_->exclusive ? "<" : "<=",
-                         format_number(upper_->value), format_number(v));
+      return fmt::format("must be {} {}, got {}",
+                         upper_->exclusive ? "<" : "<=", format_number(upper_->value),
+                         format_number(v));
     }
   }
   return "";

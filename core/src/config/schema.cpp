@@ -32,9 +32,10 @@ std::string describe(const ConfigNode& node) {
   return "?";
 }
 
-[[noreturn]] void type_error(const ConfigNode& node, const std::string& path, const char* expected) {
-  throw ConfigError(node.where(), path, fmt::format("expected {}, got {}", expected,
-                                                    describe(node)));
+[[noreturn]] void type_error(const ConfigNode& node, const std::string& path,
+                             const char* expected) {
+  throw ConfigError(node.where(), path,
+                    fmt::format("expected {}, got {}", expected, describe(node)));
 }
 
 bool parse_bool(const ConfigNode& node, const std::string& path) {
@@ -143,10 +144,10 @@ struct Walk {
         if (!value.is_map()) type_error(value, path, "a map");
         visit(value, name);
       } else {
-        throw ConfigError(map.key_where(key), path,
-                          fmt::format("unknown key for {} plugin '{}'{}",
-                                      to_string(descriptor.kind), descriptor.name,
-                                      suggestion(key, level_names(prefix))));
+        throw ConfigError(
+            map.key_where(key), path,
+            fmt::format("unknown key for {} plugin '{}'{}", to_string(descriptor.kind),
+                        descriptor.name, suggestion(key, level_names(prefix))));
       }
     }
   }
@@ -222,13 +223,15 @@ ExperimentConfig validate_experiment(const ConfigNode& root, const Registry& reg
     const ConfigNode* section = root.find(rule.name);
     if (section == nullptr) continue;
     std::vector<std::string> available = plugin_names(registry, rule.kind);
-    const std::string list = available.empty() ? "none is installed" : fmt::format("available: {}", fmt::join(available, ", "));
+    const std::string list = available.empty()
+                                 ? "none is installed"
+                                 : fmt::format("available: {}", fmt::join(available, ", "));
     if (!section->is_map()) type_error(*section, rule.name, "a map with 'plugin: NAME'");
     const ConfigNode* plugin = section->find("plugin");
     if (plugin == nullptr) {
-      throw ConfigError(root.key_where(rule.name), std::string(rule.name) + ".plugin",
-                        fmt::format("missing: name the {} plugin ({})", to_string(rule.kind),
-                                    list));
+      throw ConfigError(
+          root.key_where(rule.name), std::string(rule.name) + ".plugin",
+          fmt::format("missing: name the {} plugin ({})", to_string(rule.kind), list));
     }
     const std::string name = parse_string(*plugin, std::string(rule.name) + ".plugin");
     if (std::find(available.begin(), available.end(), name) == available.end()) {
@@ -239,9 +242,8 @@ ExperimentConfig validate_experiment(const ConfigNode& root, const Registry& reg
                                     hint.empty() ? " (" + list + ")" : ""));
     }
     const PluginInfo& info = registry.find(rule.kind, name);
-    config.sections.push_back(SectionConfig{rule.name, rule.kind, name,
-                                            validate_section(*section, rule.name,
-                                                             *info.descriptor)});
+    config.sections.push_back(SectionConfig{
+        rule.name, rule.kind, name, validate_section(*section, rule.name, *info.descriptor)});
   }
   return config;
 }

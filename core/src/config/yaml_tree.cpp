@@ -28,15 +28,17 @@ ConfigNode convert(const YAML::Node& node, const std::string& origin) {
       ConfigNode map = ConfigNode::map(where);
       for (const auto& entry : node) {
         SourceLocation key_where = location(origin, entry.first.Mark());
-        if (!entry.first.IsScalar()) throw ConfigError(key_where, "", "map keys must be plain names");
+        if (!entry.first.IsScalar())
+          throw ConfigError(key_where, "", "map keys must be plain names");
         const std::string key = entry.first.Scalar();
         if (map.find(key) != nullptr) {
-          throw ConfigError(key_where, key,
-                            "duplicate key (first written at " + map.key_where(key).to_string() +
-                                ")");
+          throw ConfigError(
+              key_where, key,
+              "duplicate key (first written at " + map.key_where(key).to_string() + ")");
         }
         // yaml-cpp places an empty value at the next token; the key is where the user looks.
-        map.set(key, entry.second.IsNull() ? ConfigNode::null(key_where) : convert(entry.second, origin),
+        map.set(key,
+                entry.second.IsNull() ? ConfigNode::null(key_where) : convert(entry.second, origin),
                 key_where);
       }
       return map;
