@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build g++ pkg-config git clang-format
   libboost-dev libeigen3-dev libyaml-cpp-dev libfmt-dev libceres-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
