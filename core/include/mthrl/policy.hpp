@@ -50,27 +50,27 @@ struct PolicySetup {
   // Discrete options (0: no discrete part).
   int options = 0;
   // Hybrid actions: the parameter bounds of each option (size == options); empty otherwise.
-  std::vector<Bounds> option_params;
+  std::vector<Bounds> option_params{};
   // Continuous actions: their bounds; empty for purely discrete or hybrid policies.
-  Bounds continuous;
+  Bounds continuous{};
   std::uint64_t seed = 0;  // the policy derives all its random streams from this
 };
 
 struct PolicyOutput {
-  int option = -1;                 // -1 when there is no discrete part
-  std::vector<double> params;      // hybrid: parameters of all options, concatenated
-  std::vector<double> continuous;  // continuous actions, physical units
-  std::vector<double> q_values;    // one per option where the policy has them
+  int option = -1;                   // -1 when there is no discrete part
+  std::vector<double> params{};      // hybrid: parameters of all options, concatenated
+  std::vector<double> continuous{};  // continuous actions, physical units
+  std::vector<double> q_values{};    // one per option where the policy has them
 };
 
 // One transition, as experienced. `action` is what was executed (after any safety correction).
 // For a high-level (semi-Markov) transition `steps` is the number of low-level steps it lasted,
 // so the learner discounts the bootstrap by gamma^steps.
 struct Transition {
-  std::span<const float> observation;
-  PolicyOutput action;
+  std::span<const float> observation{};
+  PolicyOutput action{};
   double reward = 0;
-  std::span<const float> next_observation;
+  std::span<const float> next_observation{};
   bool terminated = false;  // no bootstrap
   bool truncated = false;   // time limit: bootstrap, but the episode ends
   int steps = 1;
