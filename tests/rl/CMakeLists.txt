@@ -12,3 +12,6 @@ mthrl_add_test(rl_test
                        train_cadence_test.cpp)
 # Eigen's AVX-512 kernels trip GCC 12's -Wmaybe-uninitialized (GCC bug 105593).
 target_compile_options(rl_test PRIVATE -Wno-maybe-uninitialized)
+# The rollout buffer with GAE of the ppo plugin.
+mthrl_add_test(rl_rollout_buffer_test SOURCES rollout_buffer_test.cpp)
+target_compile_options(rl_rollout_buffer_test PRIVATE -Wno-maybe-uninitialized)

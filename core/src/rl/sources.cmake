@@ -16,3 +16,5 @@ list(APPEND MTHRL_RL_SOURCES
 list(APPEND MTHRL_RL_SOURCES src/rl/scene_consumer.cpp)
 list(APPEND MTHRL_RL_SOURCES src/rl/action_scaling.cpp src/rl/bootstrap_hook.cpp
      src/rl/critic_ensemble.cpp src/rl/tagged_replay.cpp)
+# Rollout storage with GAE of the ppo plugin.
+list(APPEND MTHRL_RL_SOURCES src/rl/rollout_buffer.cpp)
