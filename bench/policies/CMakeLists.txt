@@ -12,3 +12,9 @@ mthrl_add_bench(pac_dqn_bench SOURCES pac_dqn_bench.cpp
 target_include_directories(pac_dqn_bench PRIVATE ${policies_dir})
 target_compile_definitions(pac_dqn_bench PRIVATE EIGEN_DONT_PARALLELIZE)
 target_compile_options(pac_dqn_bench PRIVATE -Wno-maybe-uninitialized)
+# ppo (bench/policies/ppo_bench.cpp).
+mthrl_add_bench(ppo_bench SOURCES ppo_bench.cpp ${policies_dir}/ppo/ppo_learner.cpp
+                ${policies_dir}/ppo/ppo_loss.cpp)
+target_include_directories(ppo_bench PRIVATE ${policies_dir})
+target_compile_definitions(ppo_bench PRIVATE EIGEN_DONT_PARALLELIZE)
+target_compile_options(ppo_bench PRIVATE -Wno-maybe-uninitialized)
