@@ -57,7 +57,10 @@ function(mthrl_add_test NAME)
   target_compile_definitions(${NAME} PRIVATE MTHRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MTHRL_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # Test names start with the executable's ("highway_test.Highway...") so that
+  # `ctest -R highway` selects an area by the name of its suite binary.
+  gtest_discover_tests(${NAME} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       TEST_PREFIX "${NAME}.")
 endfunction()
 
 # mthrl_add_bench(NAME SOURCES src... [LIBS lib...]): a Google Benchmark program in bench/.
