@@ -35,17 +35,13 @@ std::vector<KeySpec> keys() {
   return k;
 }
 
-nn::MlpSpec hidden(const Settings& s, const std::string& prefix) {
-  nn::MlpSpec spec;
-  for (const int w : rl::read_hidden(s, prefix)) spec.widths.push_back(w);
-  spec.hidden_activation = *nn::parse_activation(s.string(prefix + ".activation"));
-  return spec;
-}
-
 std::unique_ptr<PluginObject> create(const Settings& s) {
   PpoOptions o;
-  o.actor = hidden(s, "actor");
-  o.critic = hidden(s, "critic");
+  // Hidden layers only: the input and output sizes come with setup().
+  o.actor.widths = rl::read_hidden(s, "actor");
+  o.actor.hidden_activation = *nn::parse_activation(s.string("actor.activation"));
+  o.critic.widths = rl::read_hidden(s, "critic");
+  o.critic.hidden_activation = *nn::parse_activation(s.string("critic.activation"));
   o.adam = rl::read_adam(s, "optimizer");
   o.grad_clip = s.real("optimizer.grad_clip");
   o.log_std_init = s.real("log_std_init");

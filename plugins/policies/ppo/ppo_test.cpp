@@ -99,8 +99,8 @@ TEST(PolicyPpo, ResumedTrainingIsBitIdentical) {
   first.reset();
   auto resumed = make(o, 999);
   resumed->load_state(saved);
-  rl::run_training(*resumed, env_b, 1200);  // crosses the update at step 2000
-  EXPECT_EQ(state_of(*resumed), state_of(*straight));
+  rl::run_training(*resumed, env_b, 1200);                 // crosses the update at step 2000
+  EXPECT_TRUE(state_of(*resumed) == state_of(*straight));  // bytes; EXPECT_EQ would dump them
   PolicyOutput a, b;
   const std::vector<float> z = {0.3f, 0.1f};
   straight->act(z, ActMode::kExplore, a);
