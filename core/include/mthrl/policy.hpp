@@ -61,6 +61,16 @@ struct PolicyOutput {
   std::vector<double> params{};      // hybrid: parameters of all options, concatenated
   std::vector<double> continuous{};  // continuous actions, physical units
   std::vector<double> q_values{};    // one per option where the policy has them
+
+  // Makes this a continuous-only output of n values (no option, parameters or Q values) and
+  // returns those values for the policy to fill in.
+  std::span<double> continuous_only(std::size_t n) {
+    option = -1;
+    params.clear();
+    q_values.clear();
+    continuous.resize(n);
+    return continuous;
+  }
 };
 
 // One transition, as experienced. `action` is what was executed (after any safety correction).

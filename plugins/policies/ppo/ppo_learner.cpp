@@ -71,11 +71,7 @@ void PpoLearner::act(std::span<const float> observation, ActMode mode, PolicyOut
     }
   }
   has_sample_ = mode == ActMode::kExplore;
-  out.option = -1;
-  out.params.clear();
-  out.q_values.clear();
-  out.continuous.resize(action_size_);
-  scaling_.to_physical(unit_, out.continuous);
+  scaling_.to_physical(unit_, out.continuous_only(action_size_));
 }
 
 void PpoLearner::observe(const Transition& t) {

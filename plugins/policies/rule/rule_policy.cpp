@@ -27,12 +27,9 @@ void RulePolicy::act(std::span<const float> /*observation*/, ActMode /*mode*/, P
   const ControlCommand c = options_.controller == Controller::kPid
                                ? pid_command(*scene_, guidance_, options_)
                                : idm_stanley_command(*scene_, guidance_, options_);
-  out.option = -1;
-  out.params.clear();
-  out.q_values.clear();
-  out.continuous.resize(2);
-  out.continuous[0] = driving::clip(c.steering, bounds_.low[0], bounds_.high[0]);
-  out.continuous[1] = driving::clip(c.acceleration, bounds_.low[1], bounds_.high[1]);
+  std::span<double> action = out.continuous_only(2);
+  action[0] = driving::clip(c.steering, bounds_.low[0], bounds_.high[0]);
+  action[1] = driving::clip(c.acceleration, bounds_.low[1], bounds_.high[1]);
 }
 
 }  // namespace mthrl::rule

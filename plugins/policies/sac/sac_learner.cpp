@@ -77,11 +77,7 @@ void SacLearner::act(std::span<const float> observation, ActMode mode, PolicyOut
     }
     std::copy(a.value().data(), a.value().data() + action_size_, unit_.begin());
   }
-  out.option = -1;
-  out.params.clear();
-  out.q_values.clear();
-  out.continuous.resize(action_size_);
-  scaling_.to_physical(unit_, out.continuous);
+  scaling_.to_physical(unit_, out.continuous_only(action_size_));
 }
 
 void SacLearner::observe(const Transition& t) {

@@ -68,11 +68,7 @@ void Td3Learner::act(std::span<const float> observation, ActMode mode, PolicyOut
       for (float& u : unit_) u = std::clamp(u, -1.0f, 1.0f);
     }
   }
-  out.option = -1;
-  out.params.clear();
-  out.q_values.clear();
-  out.continuous.resize(action_size_);
-  scaling_.to_physical(unit_, out.continuous);
+  scaling_.to_physical(unit_, out.continuous_only(action_size_));
 }
 
 void Td3Learner::observe(const Transition& t) {

@@ -1,9 +1,13 @@
 #pragma once
 // The shared RL utilities in one include: seeded RNG streams, schedules, noise, epsilon-greedy,
-// replay buffer and the Experience that feeds it, n-step returns, running normalisation,
-// target-network sync, training cadence, network/optimiser keys and the binary state of
-// save_state/load_state.
+// replay buffer and the Experience that feeds it, n-step returns, on-policy rollouts with GAE,
+// running normalisation, target-network sync, training cadence, network/optimiser keys, the
+// binary state of save_state/load_state, and the pieces the continuous learners share (action
+// scaling, critic ensembles, tagged replay, the bootstrap hook, scene access for rule policies).
 
+#include "mthrl/rl/action_scaling.hpp"
+#include "mthrl/rl/bootstrap_hook.hpp"
+#include "mthrl/rl/critic_ensemble.hpp"
 #include "mthrl/rl/epsilon_greedy.hpp"
 #include "mthrl/rl/experience.hpp"
 #include "mthrl/rl/n_step.hpp"
@@ -11,8 +15,11 @@
 #include "mthrl/rl/noise.hpp"
 #include "mthrl/rl/replay_buffer.hpp"
 #include "mthrl/rl/rng.hpp"
+#include "mthrl/rl/rollout_buffer.hpp"
 #include "mthrl/rl/running_stats.hpp"
+#include "mthrl/rl/scene_consumer.hpp"
 #include "mthrl/rl/schedule.hpp"
 #include "mthrl/rl/state_io.hpp"
+#include "mthrl/rl/tagged_replay.hpp"
 #include "mthrl/rl/target_sync.hpp"
 #include "mthrl/rl/train_cadence.hpp"
