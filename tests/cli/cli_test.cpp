@@ -7,8 +7,10 @@
 #include <sys/wait.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include "mthrl/registry.hpp"
 #include "support/test_paths.hpp"
 
 namespace mthrl {
@@ -210,6 +212,30 @@ TEST(Configs, EveryShippedConfigValidates) {
     ++checked;
   }
   EXPECT_GE(checked, 3);
+}
+
+// Each bundled plugin's README names every key the plugin declares, so the documented keys stay
+// true to the code (plugins/<kind>s/<name>/README.md; guidance and safety are not pluralised).
+TEST(PluginDocs, EveryDeclaredKeyIsInThePluginsReadme) {
+  Registry registry(Registry::Options{.use_environment = false});
+  registry.discover();
+  const std::map<PluginKind, std::string> folder = {{PluginKind::kEnv, "envs"},
+                                                    {PluginKind::kPolicy, "policies"},
+                                                    {PluginKind::kGuidance, "guidance"},
+                                                    {PluginKind::kSafety, "safety"}};
+  int plugins = 0;
+  for (const PluginInfo& info : registry.plugins()) {
+    const PluginDescriptor& d = *info.descriptor;
+    const auto readme = std::filesystem::path(MTHRL_SOURCE_DIR) / "plugins" / folder.at(d.kind) /
+                        d.name / "README.md";
+    ASSERT_TRUE(std::filesystem::exists(readme)) << readme;
+    const std::string text = read(readme);
+    for (const KeySpec& key : d.keys) {
+      EXPECT_NE(text.find(key.name()), std::string::npos) << readme << " lacks key " << key.name();
+    }
+    ++plugins;
+  }
+  EXPECT_GE(plugins, 10);
 }
 
 TEST(Cli, TheReadmePluginExampleLoadsAndValidates) {
