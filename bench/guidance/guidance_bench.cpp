@@ -163,7 +163,7 @@ void BM_ControlStepTraining(benchmark::State& state) {
   try {
     env = make<mthrl::Env>(mthrl::PluginKind::kEnv, "highway", "{}");
     low = make<mthrl::Policy>(mthrl::PluginKind::kPolicy, "td3",
-                              "{actor_hidden: [256, 128], critic_hidden: [256, 128], "
+                              "{actor: {hidden: [256, 128]}, critic: {hidden: [256, 128]}, "
                               "batch_size: 128, train: {start: 500, every: 2}}");
   } catch (const std::exception& e) {
     state.SkipWithError((std::string("highway or td3 unavailable: ") + e.what()).c_str());

@@ -50,7 +50,7 @@ void time_updates(benchmark::State& state, Policy& policy, int warmup) {
 void td3(benchmark::State& state, bool ddpg, std::vector<int> hidden, int batch) {
   td3::Td3Options o;
   o.ddpg = ddpg;
-  o.actor_hidden = o.critic_hidden = hidden;
+  o.actor.widths = o.critic.widths = hidden;
   o.batch_size = batch;
   o.cadence.start = 1000;
   td3::Td3Learner learner(o);

@@ -2,12 +2,14 @@
 
 #include <stdexcept>
 
+#include "mthrl/nn/grad_clip.hpp"
 #include "mthrl/nn/ops.hpp"
 
 namespace mthrl::rl {
 
 CriticEnsemble::CriticEnsemble(int count, const nn::MlpSpec& spec, const nn::AdamOptions& adam,
-                               std::mt19937_64& init) {
+                               std::mt19937_64& init, double grad_clip)
+    : grad_clip_(static_cast<float>(grad_clip)) {
   if (count < 1) throw std::invalid_argument("rl::CriticEnsemble: count must be >= 1");
   if (spec.widths.empty() || spec.widths.back() != 1) {
     throw std::invalid_argument("rl::CriticEnsemble: a critic has one output");
@@ -15,11 +17,10 @@ CriticEnsemble::CriticEnsemble(int count, const nn::MlpSpec& spec, const nn::Ada
   online_.reserve(count);  // the parameter lists below point into the nets
   for (int i = 0; i < count; ++i) online_.emplace_back(spec, init);
   target_ = online_;
-  nn::ParameterList<float> all;
   for (const nn::Mlp& net : online_) {
-    all.insert(all.end(), net.parameters().begin(), net.parameters().end());
+    parameters_.insert(parameters_.end(), net.parameters().begin(), net.parameters().end());
   }
-  adam_ = std::make_unique<nn::Adam>(all, adam);
+  adam_ = std::make_unique<nn::Adam>(parameters_, adam);
 }
 
 void CriticEnsemble::target_min(nn::Tape& tape, const nn::Matrix& observation,
@@ -40,6 +41,7 @@ double CriticEnsemble::train(nn::Tape& tape, const nn::Matrix& observation,
   for (int i = 1; i < count(); ++i) loss = loss + nn::mse(online_[i].forward(x), y);
   adam_->zero_grad();
   tape.backward(loss);
+  if (grad_clip_ > 0) nn::clip_grad_norm(parameters_, grad_clip_);
   adam_->step();
   return loss.value()(0, 0);
 }

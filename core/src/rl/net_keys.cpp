@@ -22,18 +22,22 @@ std::vector<int> read_hidden(const Settings& s, const std::string& prefix) {
   return hidden;
 }
 
-nn::MlpSpec read_network(const Settings& s, const std::string& prefix, int inputs, int outputs,
-                         nn::Activation output_activation) {
+nn::MlpSpec read_hidden_network(const Settings& s, const std::string& prefix) {
   nn::MlpSpec spec;
-  spec.widths.push_back(inputs);
-  for (const int w : read_hidden(s, prefix)) spec.widths.push_back(w);
-  spec.widths.push_back(outputs);
+  spec.widths = read_hidden(s, prefix);
   spec.hidden_activation = *nn::parse_activation(s.string(prefix + ".activation"));
-  spec.output_activation = output_activation;
   return spec;
 }
 
-std::vector<KeySpec> adam_keys(const std::string& prefix, double lr) {
+nn::MlpSpec sized_network(nn::MlpSpec hidden, int inputs, int outputs,
+                          nn::Activation output_activation) {
+  hidden.widths.insert(hidden.widths.begin(), inputs);
+  hidden.widths.push_back(outputs);
+  hidden.output_activation = output_activation;
+  return hidden;
+}
+
+std::vector<KeySpec> adam_keys(const std::string& prefix, double lr, double grad_clip) {
   return {
       KeySpec::real(prefix + ".lr", lr).above(0).doc("Adam learning rate of the " + prefix),
       KeySpec::real(prefix + ".lr_final", -1)
@@ -41,7 +45,7 @@ std::vector<KeySpec> adam_keys(const std::string& prefix, double lr) {
       KeySpec::integer(prefix + ".lr_decay_steps", 0)
           .at_least(0)
           .doc("updates over which the learning rate decays; 0: constant"),
-      KeySpec::real(prefix + ".grad_clip", 10.0)
+      KeySpec::real(prefix + ".grad_clip", grad_clip)
           .at_least(0)
           .doc("global gradient-norm clip of the " + prefix + "; 0: none"),
   };

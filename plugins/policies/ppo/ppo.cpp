@@ -38,10 +38,8 @@ std::vector<KeySpec> keys() {
 std::unique_ptr<PluginObject> create(const Settings& s) {
   PpoOptions o;
   // Hidden layers only: the input and output sizes come with setup().
-  o.actor.widths = rl::read_hidden(s, "actor");
-  o.actor.hidden_activation = *nn::parse_activation(s.string("actor.activation"));
-  o.critic.widths = rl::read_hidden(s, "critic");
-  o.critic.hidden_activation = *nn::parse_activation(s.string("critic.activation"));
+  o.actor = rl::read_hidden_network(s, "actor");
+  o.critic = rl::read_hidden_network(s, "critic");
   o.adam = rl::read_adam(s, "optimizer");
   o.grad_clip = s.real("optimizer.grad_clip");
   o.log_std_init = s.real("log_std_init");

@@ -5,19 +5,13 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "mthrl/rl/net_keys.hpp"
 #include "mthrl/rl/state_io.hpp"
 #include "ppo_loss.hpp"
 
 namespace mthrl::ppo {
 
 namespace {
-
-nn::MlpSpec sized(nn::MlpSpec spec, int in, int out, nn::Activation out_act) {
-  spec.widths.insert(spec.widths.begin(), in);
-  spec.widths.push_back(out);
-  spec.output_activation = out_act;
-  return spec;
-}
 
 // Tolerance of "the executed action is the clipped sample" after the round trip through
 // physical units.
@@ -37,8 +31,8 @@ void PpoLearner::setup(const PolicySetup& setup) {
   action_size_ = static_cast<int>(setup.continuous.size());
   const int obs = static_cast<int>(setup.observation_size);
   std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));
-  actor_.emplace(sized(options_.actor, obs, action_size_, nn::Activation::kTanh), init);
-  critic_.emplace(sized(options_.critic, obs, 1, nn::Activation::kIdentity), init);
+  actor_.emplace(rl::sized_network(options_.actor, obs, action_size_, nn::Activation::kTanh), init);
+  critic_.emplace(rl::sized_network(options_.critic, obs, 1, nn::Activation::kIdentity), init);
   log_std_ = nn::Parameter("log_std", 1, action_size_);
   log_std_.value.setConstant(static_cast<float>(options_.log_std_init));
   parameters_ = actor_->parameters();

@@ -13,8 +13,6 @@ namespace {
 std::vector<KeySpec> keys() {
   const SacOptions d;
   std::vector<KeySpec> k = {
-      KeySpec::real("actor_lr", 3e-4).above(0).doc("actor Adam learning rate"),
-      KeySpec::real("critic_lr", 3e-4).above(0).doc("critic Adam learning rate"),
       KeySpec::real("alpha_lr", 3e-4).above(0).doc("temperature Adam learning rate"),
       KeySpec::real("gamma", d.gamma).in_range(0, 1).doc("discount per low-level step"),
       KeySpec::integer("batch_size", d.batch_size).at_least(1).doc("transitions per update"),
@@ -24,27 +22,23 @@ std::vector<KeySpec> keys() {
       KeySpec::real("target_entropy", 0)
           .doc("target entropy; 0 means -dim(action), the usual choice"),
   };
-  for (auto&& more : {rl::network_keys("actor", {256, 256}, "relu"),
-                      rl::network_keys("critic", {256, 256}, "relu"),
-                      rl::train_cadence_keys(d.cadence), rl::target_sync_keys(d.target)}) {
+  for (auto&& more :
+       {rl::network_keys("actor", {256, 256}, "relu"), rl::adam_keys("actor", 3e-4, 0),
+        rl::network_keys("critic", {256, 256}, "relu"), rl::adam_keys("critic", 3e-4, 0),
+        rl::train_cadence_keys(d.cadence), rl::target_sync_keys(d.target)}) {
     k.insert(k.end(), more.begin(), more.end());
   }
   return k;
 }
 
-nn::MlpSpec hidden(const Settings& s, const std::string& prefix) {
-  nn::MlpSpec spec;
-  for (const int w : rl::read_hidden(s, prefix)) spec.widths.push_back(w);
-  spec.hidden_activation = *nn::parse_activation(s.string(prefix + ".activation"));
-  return spec;
-}
-
 std::unique_ptr<PluginObject> create(const Settings& s) {
   SacOptions o;
-  o.actor = hidden(s, "actor");
-  o.critic = hidden(s, "critic");
-  o.actor_adam.lr = nn::LrSchedule::constant(s.real("actor_lr"));
-  o.critic_adam.lr = nn::LrSchedule::constant(s.real("critic_lr"));
+  o.actor = rl::read_hidden_network(s, "actor");
+  o.critic = rl::read_hidden_network(s, "critic");
+  o.actor_adam = rl::read_adam(s, "actor");
+  o.critic_adam = rl::read_adam(s, "critic");
+  o.actor_grad_clip = s.real("actor.grad_clip");
+  o.critic_grad_clip = s.real("critic.grad_clip");
   o.alpha_adam.lr = nn::LrSchedule::constant(s.real("alpha_lr"));
   o.gamma = s.real("gamma");
   o.batch_size = static_cast<int>(s.integer("batch_size"));

@@ -12,13 +12,6 @@ namespace {
 
 constexpr float kLogStdMin = -20.0f, kLogStdMax = 2.0f;
 
-nn::MlpSpec sized(nn::MlpSpec spec, int in, int out, nn::Activation out_act) {
-  spec.widths.insert(spec.widths.begin(), in);
-  spec.widths.push_back(out);
-  spec.output_activation = out_act;
-  return spec;
-}
-
 }  // namespace
 
 void SacLearner::setup(const PolicySetup& setup) {
@@ -30,11 +23,12 @@ void SacLearner::setup(const PolicySetup& setup) {
   target_entropy_ = options_.target_entropy.value_or(-static_cast<double>(action_size_));
   const int obs = static_cast<int>(setup.observation_size);
   std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));
-  actor_.emplace(sized(options_.actor, obs, 2 * action_size_, nn::Activation::kIdentity), init);
+  actor_.emplace(
+      rl::sized_network(options_.actor, obs, 2 * action_size_, nn::Activation::kIdentity), init);
   actor_adam_ = std::make_unique<nn::Adam>(actor_->parameters(), options_.actor_adam);
   critics_ = std::make_unique<rl::CriticEnsemble>(
-      2, sized(options_.critic, obs + action_size_, 1, nn::Activation::kIdentity),
-      options_.critic_adam, init);
+      2, rl::sized_network(options_.critic, obs + action_size_, 1, nn::Activation::kIdentity),
+      options_.critic_adam, init, options_.critic_grad_clip);
   log_alpha_.value(0, 0) = static_cast<float>(std::log(options_.initial_alpha));
   alpha_adam_ =
       std::make_unique<nn::Adam>(nn::ParameterList<float>{&log_alpha_}, options_.alpha_adam);
@@ -141,6 +135,9 @@ double SacLearner::train_actor_and_alpha(const rl::TaggedBatch& batch) {
   const nn::Var loss = nn::mean(static_cast<float>(alpha()) * log_prob - critics_->q_min(z, a));
   actor_adam_->zero_grad();
   actor_tape_.backward(loss);
+  if (options_.actor_grad_clip > 0) {
+    nn::clip_grad_norm(actor_->parameters(), static_cast<float>(options_.actor_grad_clip));
+  }
   actor_adam_->step();
   critics_->set_frozen(false);
   if (options_.auto_alpha) {

@@ -23,6 +23,7 @@
 #include "mthrl/rl/action_scaling.hpp"
 #include "mthrl/rl/bootstrap_hook.hpp"
 #include "mthrl/rl/critic_ensemble.hpp"
+#include "mthrl/rl/net_keys.hpp"
 #include "mthrl/rl/rng.hpp"
 #include "mthrl/rl/tagged_replay.hpp"
 #include "mthrl/rl/target_sync.hpp"
@@ -36,6 +37,8 @@ struct SacOptions {
   nn::AdamOptions actor_adam = {.lr = nn::LrSchedule::constant(3e-4)};
   nn::AdamOptions critic_adam = {.lr = nn::LrSchedule::constant(3e-4)};
   nn::AdamOptions alpha_adam = {.lr = nn::LrSchedule::constant(3e-4)};
+  double actor_grad_clip = 0;  // global gradient-norm clips; 0: none
+  double critic_grad_clip = 0;
   double gamma = 0.99;
   int batch_size = 256;
   std::int64_t buffer_capacity = 100'000;

@@ -9,28 +9,11 @@ namespace mthrl::td3 {
 
 namespace {
 
-std::vector<std::int64_t> to_int64(const std::vector<int>& v) { return {v.begin(), v.end()}; }
-std::vector<int> to_int(const std::vector<std::int64_t>& v) { return {v.begin(), v.end()}; }
-
 std::vector<KeySpec> keys() {
   const Td3Options d;
   std::vector<KeySpec> k = {
       KeySpec::choice("mode", "td3", {"td3", "ddpg"})
           .doc("ddpg: one critic, no target smoothing, actor every step"),
-      KeySpec::int_list("actor_hidden", to_int64(d.actor_hidden)).at_least(1).doc("actor widths"),
-      KeySpec::int_list("critic_hidden", to_int64(d.critic_hidden))
-          .at_least(1)
-          .doc("critic widths"),
-      KeySpec::choice("activation", "relu", {"relu", "leaky_relu", "tanh"})
-          .doc("hidden activation"),
-      KeySpec::real("actor_lr", d.actor_lr).above(0).doc("actor Adam learning rate"),
-      KeySpec::real("critic_lr", d.critic_lr).above(0).doc("critic Adam learning rate"),
-      KeySpec::real("lr_final_fraction", d.lr_final_fraction)
-          .in_range(0, 1)
-          .doc("learning rates decay linearly to this fraction (1: constant)"),
-      KeySpec::integer("lr_decay_updates", d.lr_decay_updates)
-          .at_least(0)
-          .doc("gradient updates over which the learning rates decay"),
       KeySpec::real("gamma", d.gamma).in_range(0, 1).doc("discount per low-level step"),
       KeySpec::integer("batch_size", d.batch_size).at_least(1).doc("transitions per update"),
       KeySpec::integer("buffer_capacity", d.buffer_capacity).at_least(1).doc("replay size"),
@@ -47,21 +30,27 @@ std::vector<KeySpec> keys() {
           .at_least(1)
           .doc("critic updates per actor update (td3)"),
   };
-  for (KeySpec& c : rl::train_cadence_keys(d.cadence)) k.push_back(std::move(c));
-  for (KeySpec& t : rl::target_sync_keys(d.target)) k.push_back(std::move(t));
+  // Network and optimiser keys shared with the other learners: actor.hidden, actor.activation,
+  // actor.lr, actor.lr_final, actor.lr_decay_steps, actor.grad_clip (and critic.*). TD3 does not
+  // clip gradients by default.
+  for (auto&& more :
+       {rl::network_keys("actor", {256, 256}, "relu"), rl::adam_keys("actor", 3e-4, 0),
+        rl::network_keys("critic", {256, 256}, "relu"), rl::adam_keys("critic", 3e-4, 0),
+        rl::train_cadence_keys(d.cadence), rl::target_sync_keys(d.target)}) {
+    k.insert(k.end(), more.begin(), more.end());
+  }
   return k;
 }
 
 std::unique_ptr<PluginObject> create(const Settings& s) {
   Td3Options o;
   o.ddpg = s.string("mode") == "ddpg";
-  o.actor_hidden = to_int(s.integers("actor_hidden"));
-  o.critic_hidden = to_int(s.integers("critic_hidden"));
-  o.activation = *nn::parse_activation(s.string("activation"));
-  o.actor_lr = s.real("actor_lr");
-  o.critic_lr = s.real("critic_lr");
-  o.lr_final_fraction = s.real("lr_final_fraction");
-  o.lr_decay_updates = s.integer("lr_decay_updates");
+  o.actor = rl::read_hidden_network(s, "actor");
+  o.critic = rl::read_hidden_network(s, "critic");
+  o.actor_adam = rl::read_adam(s, "actor");
+  o.critic_adam = rl::read_adam(s, "critic");
+  o.actor_grad_clip = s.real("actor.grad_clip");
+  o.critic_grad_clip = s.real("critic.grad_clip");
   o.gamma = s.real("gamma");
   o.batch_size = static_cast<int>(s.integer("batch_size"));
   o.buffer_capacity = s.integer("buffer_capacity");

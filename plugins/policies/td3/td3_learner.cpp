@@ -8,25 +8,6 @@
 
 namespace mthrl::td3 {
 
-namespace {
-
-nn::MlpSpec net_spec(int in, const std::vector<int>& hidden, int out, nn::Activation hidden_act,
-                     nn::Activation out_act) {
-  nn::MlpSpec spec;
-  spec.widths.push_back(in);
-  spec.widths.insert(spec.widths.end(), hidden.begin(), hidden.end());
-  spec.widths.push_back(out);
-  spec.hidden_activation = hidden_act;
-  spec.output_activation = out_act;
-  return spec;
-}
-
-nn::AdamOptions adam(double lr, const Td3Options& o) {
-  return {.lr = nn::LrSchedule::linear(lr, lr * o.lr_final_fraction, o.lr_decay_updates)};
-}
-
-}  // namespace
-
 void Td3Learner::setup(const PolicySetup& setup) {
   if (setup.options != 0 || setup.continuous.size() == 0 || setup.observation_size == 0) {
     throw std::invalid_argument("td3: needs observations and a continuous action, no options");
@@ -35,16 +16,13 @@ void Td3Learner::setup(const PolicySetup& setup) {
   action_size_ = static_cast<int>(setup.continuous.size());
   const int obs = static_cast<int>(setup.observation_size);
   std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));
-  actor_.emplace(net_spec(obs, options_.actor_hidden, action_size_, options_.activation,
-                          nn::Activation::kTanh),
-                 init);
+  actor_.emplace(rl::sized_network(options_.actor, obs, action_size_, nn::Activation::kTanh), init);
   actor_target_.emplace(*actor_);
-  actor_adam_ = std::make_unique<nn::Adam>(actor_->parameters(), adam(options_.actor_lr, options_));
-  critics_ =
-      std::make_unique<rl::CriticEnsemble>(options_.ddpg ? 1 : 2,
-                                           net_spec(obs + action_size_, options_.critic_hidden, 1,
-                                                    options_.activation, nn::Activation::kIdentity),
-                                           adam(options_.critic_lr, options_), init);
+  actor_adam_ = std::make_unique<nn::Adam>(actor_->parameters(), options_.actor_adam);
+  critics_ = std::make_unique<rl::CriticEnsemble>(
+      options_.ddpg ? 1 : 2,
+      rl::sized_network(options_.critic, obs + action_size_, 1, nn::Activation::kIdentity),
+      options_.critic_adam, init, options_.critic_grad_clip);
   replay_ = std::make_unique<rl::TaggedReplay>(obs, action_size_, options_.buffer_capacity);
   explore_rng_ = rl::Rng(rl::derive_seed(setup.seed, "explore"));
   replay_rng_ = rl::Rng(rl::derive_seed(setup.seed, "replay"));
@@ -143,6 +121,9 @@ double Td3Learner::train_actor(const rl::TaggedBatch& batch) {
   const nn::Var loss = -nn::mean(critics_->q(0, z, actor_->forward(z)));
   actor_adam_->zero_grad();
   actor_tape_.backward(loss);
+  if (options_.actor_grad_clip > 0) {
+    nn::clip_grad_norm(actor_->parameters(), static_cast<float>(options_.actor_grad_clip));
+  }
   actor_adam_->step();
   critics_->set_frozen(false);
   return loss.value()(0, 0);

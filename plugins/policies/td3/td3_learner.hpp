@@ -24,6 +24,7 @@
 #include "mthrl/rl/action_scaling.hpp"
 #include "mthrl/rl/bootstrap_hook.hpp"
 #include "mthrl/rl/critic_ensemble.hpp"
+#include "mthrl/rl/net_keys.hpp"
 #include "mthrl/rl/rng.hpp"
 #include "mthrl/rl/tagged_replay.hpp"
 #include "mthrl/rl/target_sync.hpp"
@@ -33,13 +34,14 @@ namespace mthrl::td3 {
 
 struct Td3Options {
   bool ddpg = false;
-  std::vector<int> actor_hidden = {256, 256};
-  std::vector<int> critic_hidden = {256, 256};
-  nn::Activation activation = nn::Activation::kRelu;
-  double actor_lr = 3e-4;
-  double critic_lr = 3e-4;
-  double lr_final_fraction = 1.0;  // 0.25: the prototype's linear decay to a quarter
-  std::int64_t lr_decay_updates = 1'000'000;
+  // Hidden widths and activation; the input and output sizes are set in setup().
+  nn::MlpSpec actor = {.widths = {256, 256}, .hidden_activation = nn::Activation::kRelu};
+  nn::MlpSpec critic = {.widths = {256, 256}, .hidden_activation = nn::Activation::kRelu};
+  // The prototype decays both rates linearly to a quarter (LrSchedule::linear).
+  nn::AdamOptions actor_adam = {.lr = nn::LrSchedule::constant(3e-4)};
+  nn::AdamOptions critic_adam = {.lr = nn::LrSchedule::constant(3e-4)};
+  double actor_grad_clip = 0;  // global gradient-norm clips; 0: none
+  double critic_grad_clip = 0;
   double gamma = 0.99;
   int batch_size = 256;
   std::int64_t buffer_capacity = 100'000;

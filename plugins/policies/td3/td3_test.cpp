@@ -17,8 +17,8 @@ constexpr std::array<double, 4> kStarts = {-1.0, -0.5, 0.5, 1.0};
 Td3Options small(bool ddpg = false) {
   Td3Options o;
   o.ddpg = ddpg;
-  o.actor_hidden = o.critic_hidden = {64, 64};
-  o.actor_lr = o.critic_lr = 1e-3;
+  o.actor.widths = o.critic.widths = {64, 64};
+  o.actor_adam.lr = o.critic_adam.lr = nn::LrSchedule::constant(1e-3);
   o.gamma = 0.98;
   o.batch_size = 64;
   o.buffer_capacity = 20'000;
@@ -62,7 +62,7 @@ constexpr std::uint64_t kTinySeed = 3;
 std::unique_ptr<Td3Learner> tiny(bool ddpg) {
   Td3Options o;
   o.ddpg = ddpg;
-  o.actor_hidden = o.critic_hidden = {};
+  o.actor.widths = o.critic.widths = {};
   o.gamma = 0.9;
   auto p = make(o, kTinySeed);
   p->actor_target().weight(0).value << 0.5f, 0.0f;  // 2 x 1: [z, v] -> a
@@ -201,9 +201,10 @@ TEST(PolicyTd3, ResumedTrainingIsBitIdentical) {
 }
 
 TEST(PolicyTd3, DescriptorReadsEveryKey) {
-  const Settings s = make_settings(
-      describe(),
-      "{mode: ddpg, actor_hidden: [8], critic_hidden: [8, 4], lr_final_fraction: 0.25}");
+  const Settings s =
+      make_settings(describe(),
+                    "{mode: ddpg, actor: {hidden: [8], lr_final: 1e-4, lr_decay_steps: 100}, "
+                    "critic: {hidden: [8, 4], grad_clip: 1}}");
   std::unique_ptr<PluginObject> object = describe().create(s);
   auto& p = dynamic_cast<Td3Learner&>(*object);
   p.setup(rl::DoubleIntegrator::policy_setup(1));

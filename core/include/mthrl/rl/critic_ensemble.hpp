@@ -2,7 +2,7 @@
 // One or more Q(s, a) critics with their target networks and one Adam over all of them: the
 // single critic of DDPG and the twin critics of TD3 and SAC (clipped double Q-learning).
 //
-//   rl::CriticEnsemble critics(2, spec, adam_options, init_rng);   // spec: [obs+act, ..., 1]
+//   rl::CriticEnsemble critics(2, spec, adam_options, init_rng, clip); // spec: [obs+act, ..., 1]
 //   critics.target_min(tape, z_next, a_next, q_next);              // min_i Q_i'(z', a'), B x 1
 //   critics.train(tape, z, a, y);                                  // sum_i MSE(Q_i(z, a), y)
 //   { nn::FrozenScope ... } -> critics.set_frozen(true); q = critics.q(0, z_var, a_var);
@@ -27,9 +27,10 @@ namespace mthrl::rl {
 
 class MTHRL_API CriticEnsemble {
  public:
-  // Throws std::invalid_argument unless count >= 1 and the spec ends in one output.
+  // Throws std::invalid_argument unless count >= 1 and the spec ends in one output. A positive
+  // `grad_clip` clips the global gradient norm over all critics before each step.
   CriticEnsemble(int count, const nn::MlpSpec& spec, const nn::AdamOptions& adam,
-                 std::mt19937_64& init);
+                 std::mt19937_64& init, double grad_clip = 0);
   CriticEnsemble(const CriticEnsemble&) = delete;  // the optimiser points at the nets
   CriticEnsemble& operator=(const CriticEnsemble&) = delete;
 
@@ -63,6 +64,8 @@ class MTHRL_API CriticEnsemble {
   std::vector<nn::Mlp> online_;
   std::vector<nn::Mlp> target_;
   std::unique_ptr<nn::Adam> adam_;
+  nn::ParameterList<float> parameters_;  // of every online critic
+  float grad_clip_ = 0;
 };
 
 }  // namespace mthrl::rl
