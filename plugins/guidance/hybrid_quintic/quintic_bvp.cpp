@@ -79,6 +79,19 @@ struct CurvatureCost {
   }
 };
 
+// The largest |kappa| of the path (a, length) at the cost's sample points.
+double peak_curvature(const CurvatureCost& cost, const double* a, double length) {
+  double peak = 0;
+  for (int i = 0; i <= cost.samples; ++i) {
+    const double u = static_cast<double>(i) / cost.samples;
+    const double slope = tracking::quintic_u1(a, u) / length;
+    const double w = 1.0 + slope * slope;
+    peak = std::max(peak,
+                    std::abs(tracking::quintic_u2(a, u) / (length * length)) / (w * std::sqrt(w)));
+  }
+  return peak;
+}
+
 // True when no curvature residual is active at (a, length).
 bool curvature_feasible(const CurvatureCost& cost, const double* a, double length) {
   std::vector<double> r(cost.samples + 1);
@@ -95,14 +108,16 @@ BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
   // The closed form checks the conditions for finiteness and a positive length.
   tracking::solve_quintic(conditions);
 
-  double length = std::max(conditions.length, options.min_length);
+  const double requested = std::max(conditions.length, options.min_length);
+  double length = requested;
   double a[6] = {0, 0, 0, 0, 0, 0};
-  if (options.start == BvpStart::kClosedForm) {
+  auto start_from_closed_form = [&](double at_length) {
     tracking::QuinticConditions start = conditions;
-    start.length = length;
+    start.length = length = at_length;
     const tracking::Quintic q = tracking::solve_quintic(start);
     std::copy(q.a.begin(), q.a.end(), a);
-  }
+  };
+  if (options.start == BvpStart::kClosedForm) start_from_closed_form(requested);
   const CurvatureCost curvature{options.curvature_samples, options.min_turning_radius,
                                 options.curvature_weight};
   const bool feasible = options.curvature_weight == 0 || curvature_feasible(curvature, a, length);
@@ -112,13 +127,19 @@ BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
     std::copy(a, a + 6, start.path.a.begin());
     return start;
   }
+  if (options.start == BvpStart::kClosedForm && !feasible) {
+    // A lane change's curvature falls with 1/L^2: start where the closed form just meets the
+    // bound, next to the optimum, rather than at the too-tight requested length.
+    const double peak = peak_curvature(curvature, a, length);
+    start_from_closed_form(length * std::sqrt(peak * options.min_turning_radius));
+  }
 
   ceres::Problem problem;
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoundaryCost, 6, 6, 1>(
                                new BoundaryCost{conditions, options.boundary_weight}),
                            nullptr, a, &length);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<LengthCost, 1, 1>(
-                               new LengthCost{length, options.length_weight}),
+                               new LengthCost{requested, options.length_weight}),
                            nullptr, &length);
   if (options.curvature_weight > 0) {
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CurvatureCost, ceres::DYNAMIC, 6, 1>(
@@ -130,11 +151,11 @@ BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
   }
 
   ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = 1e-16;
-  solver.gradient_tolerance = 1e-16;
-  solver.parameter_tolerance = 1e-14;
+  solver.function_tolerance = 1e-12;
+  solver.gradient_tolerance = 1e-12;
+  solver.parameter_tolerance = 1e-12;
   solver.logging_type = ceres::SILENT;
   solver.num_threads = 1;
   ceres::Solver::Summary summary;
