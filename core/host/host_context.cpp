@@ -10,7 +10,10 @@ PluginSearch PluginSearch::scan(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     std::string_view arg = argv[i];
     // Global options come before the verb; what follows belongs to the verb.
-    if (!arg.starts_with("-")) break;
+    if (!arg.starts_with("-")) {
+      search.verb = arg;
+      break;
+    }
     if (arg == kFlag && i + 1 < argc) {
       search.dirs.emplace_back(argv[++i]);
     } else if (arg.starts_with(kFlag) && arg.size() > kFlag.size() && arg[kFlag.size()] == '=') {

@@ -19,6 +19,7 @@ inline constexpr int kExitBadInput = 2;  // bad usage, config or plugin: nothing
 struct PluginSearch {
   std::vector<std::filesystem::path> dirs;  // from --plugin-dir, in order
   bool only_given_dirs = false;             // --no-default-plugins
+  std::string verb;                         // the first argument after them; empty if none
 
   // Collects every `--plugin-dir DIR` / `--plugin-dir=DIR` and `--no-default-plugins` from argv
   // (before the verb), so that plugins can be discovered before the rest of the command line is

@@ -20,28 +20,21 @@ namespace {
 using namespace mthrl::host;
 
 // CLI11 would only say "a subcommand is required" for `mthrl tarin`; name the verb and suggest.
-void reject_unknown_verb(const CLI::App& app, int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg == "--plugin-dir") {
-      ++i;
-      continue;
-    }
-    if (arg.starts_with("-")) continue;
-    std::vector<std::string> names;
-    for (const CLI::App* verb : app.get_subcommands([](const CLI::App*) { return true; })) {
-      names.push_back(verb->get_name());
-    }
-    if (std::find(names.begin(), names.end(), arg) == names.end()) {
-      throw std::invalid_argument(
-          fmt::format("unknown command '{}'{}", arg, mthrl::suggestion(arg, names)));
-    }
-    return;
+void reject_unknown_verb(const CLI::App& app, const std::string& verb) {
+  if (verb.empty()) return;
+  std::vector<std::string> names;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names.push_back(command->get_name());
+  }
+  if (std::find(names.begin(), names.end(), verb) == names.end()) {
+    throw std::invalid_argument(
+        fmt::format("unknown command '{}'{}", verb, mthrl::suggestion(verb, names)));
   }
 }
 
 int run(int argc, char** argv) {
-  HostContext context(PluginSearch::scan(argc, argv));
+  const PluginSearch search = PluginSearch::scan(argc, argv);
+  HostContext context(search);
 
   CLI::App app{"mthrl: multi-timescale hierarchical RL for autonomous driving", "mthrl"};
   app.set_version_flag("--version", "mthrl " MTHRL_VERSION);
@@ -65,7 +58,7 @@ int run(int argc, char** argv) {
   verbs.emplace_back(app.get_subcommand("validate"), std::move(validate));
   for (auto& verb : add_plugin_verbs(app, context)) verbs.push_back(std::move(verb));
 
-  reject_unknown_verb(app, argc, argv);
+  reject_unknown_verb(app, search.verb);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
