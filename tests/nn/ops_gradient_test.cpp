@@ -41,6 +41,17 @@ TEST_F(NnOpGradient, LinearWithEveryActivation) {
   }
 }
 
+// A batch and widths past one SIMD tile (8 doubles with AVX-512) and off its multiples, so that
+// the weight gradient's tiled transpose runs its full tiles and both remainders.
+TEST_F(NnOpGradient, LinearPastOneTransposeTile) {
+  ParameterD* x = input(19, 17);
+  ParameterD* w = input(17, 9);
+  ParameterD* b = input(1, 9);
+  expect_gradients_match({x, w, b}, [](const std::vector<VarD>& v) {
+    return linear(v[0], v[1], v[2], Activation::kTanh);
+  });
+}
+
 TEST_F(NnOpGradient, Matmul) {
   for (const auto& [inner, out] : {std::pair{6, 2}, {3, 7}, {6, 7}}) {
     SCOPED_TRACE(::testing::Message() << inner << "x" << out);

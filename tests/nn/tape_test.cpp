@@ -133,6 +133,26 @@ TEST(NnTape, ParameterGradientsAccumulateUntilZeroed) {
   EXPECT_EQ(w.grad(0, 0), 0);
 }
 
+// The float layer gradients of a batch and widths past one SIMD tile (16 floats with AVX-512),
+// on the GEMM paths, against the products written out: x^T dy, dy w^T and the column sums of dy.
+TEST(NnTape, WideLinearGradientsAreTheLayerProducts) {
+  std::mt19937_64 rng(3);
+  Parameter x("x", 37, 35);
+  Parameter w("w", 35, 20);
+  Parameter b("b", 1, 20);
+  for (Parameter* p : {&x, &w, &b})
+    p->value = testing::random_matrix<float>(p->value.rows(), p->value.cols(), rng);
+  const Matrix seed = testing::random_matrix<float>(37, 20, rng);
+  Tape tape;
+  tape.backward(linear(tape.param(x), tape.param(w), tape.param(b)), seed);
+  const Eigen::MatrixXd xd = x.value.cast<double>();
+  const Eigen::MatrixXd wd = w.value.cast<double>();
+  const Eigen::MatrixXd sd = seed.cast<double>();
+  EXPECT_LT((w.grad.cast<double>() - xd.transpose() * sd).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((x.grad.cast<double>() - sd * wd.transpose()).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((b.grad.cast<double>() - sd.colwise().sum()).cwiseAbs().maxCoeff(), 1e-4);
+}
+
 TEST(NnTape, ReusesItsBuffersWhenTheGraphRepeats) {
   ActorCritic net;
   Tape tape;

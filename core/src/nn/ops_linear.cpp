@@ -33,10 +33,11 @@ void backward_linear(BasicTape<T>& tape, BasicNode<T>& n) {
   }
   const ConstMatrixMap<T> dz(dz_data, n.rows, n.cols);
   if (w.needs_grad) {
-    detail::add_transposed_product(tape.grad_to_add(n.inputs[1]), x.value_map(), dz);
+    detail::add_transposed_product(tape.grad_to_add(n.inputs[1]), x.value_map(), dz, n.scratch);
   }
   if (x.needs_grad) {
-    detail::add_product_transposed(tape.grad_to_add(n.inputs[0]), dz, w.value_map(), n.staging);
+    const auto dx = tape.grad_target(n.inputs[0]);
+    detail::add_product_transposed(dx.map, dx.fresh, dz, w.value_map(), n.staging);
   }
 }
 
@@ -46,9 +47,12 @@ void backward_matmul(BasicTape<T>& tape, BasicNode<T>& n) {
   const BasicNode<T>& b = tape.node(n.inputs[1]);
   const ConstMatrixMap<T> g = n.grad_map();
   if (a.needs_grad) {
-    detail::add_product_transposed(tape.grad_to_add(n.inputs[0]), g, b.value_map(), n.staging);
+    const auto da = tape.grad_target(n.inputs[0]);
+    detail::add_product_transposed(da.map, da.fresh, g, b.value_map(), n.staging);
   }
-  if (b.needs_grad) detail::add_transposed_product(tape.grad_to_add(n.inputs[1]), a.value_map(), g);
+  if (b.needs_grad) {
+    detail::add_transposed_product(tape.grad_to_add(n.inputs[1]), a.value_map(), g, n.scratch);
+  }
 }
 
 }  // namespace
@@ -72,7 +76,7 @@ BasicVar<T> linear(BasicVar<T> x, BasicVar<T> weight, BasicVar<T> bias, Activati
   MatrixMap<T> out(n.value, n.rows, n.cols);
   // Start from the bias so that the product accumulates onto it: no separate bias pass.
   out.rowwise() = bias.value().row(0);
-  detail::add_product(out, x.value(), weight.value());
+  detail::add_product(out, x.value(), weight.value(), n.staging);
   detail::activate_in_place(n.value, out.size(), activation, n.alpha);
   return y;
 }
@@ -87,7 +91,7 @@ BasicVar<T> matmul(BasicVar<T> a, BasicVar<T> b) {
   BasicNode<T>& n = tape.mutable_node(y);
   MatrixMap<T> out(n.value, n.rows, n.cols);
   out.setZero();
-  detail::add_product(out, a.value(), b.value());
+  detail::add_product(out, a.value(), b.value(), n.staging);
   return y;
 }
 

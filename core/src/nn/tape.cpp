@@ -179,14 +179,18 @@ ConstMatrixMap<T> BasicTape<T>::grad(Var v) const {
 }
 
 template <typename T>
-MatrixMap<T> BasicTape<T>::grad_to_add(int id) {
+typename BasicTape<T>::GradTarget BasicTape<T>::grad_target(int id) {
   Node& n = nodes_[id];
-  MatrixMap<T> g(n.grad, n.rows, n.cols);
-  if (!n.grad_ready) {
-    g.setZero();
-    n.grad_ready = true;
-  }
-  return g;
+  const bool fresh = !n.grad_ready;
+  n.grad_ready = true;
+  return {MatrixMap<T>(n.grad, n.rows, n.cols), fresh};
+}
+
+template <typename T>
+MatrixMap<T> BasicTape<T>::grad_to_add(int id) {
+  GradTarget target = grad_target(id);
+  if (target.fresh) target.map.setZero();
+  return target.map;
 }
 
 template class BasicTape<float>;

@@ -152,6 +152,14 @@ class MTHRL_API BasicTape {
   // The gradient buffer of node `id`, ready to be added to: zeroed if this backward pass has not
   // written it yet. Only call for nodes with needs_grad.
   MatrixMap<T> grad_to_add(int id);
+  // The gradient buffer of node `id` for an op that can either assign or add: `fresh` says this
+  // backward pass has not written it yet, so the op must assign (the buffer holds stale values).
+  // Either way the buffer counts as written afterwards. Saves the zeroing pass of grad_to_add.
+  struct GradTarget {
+    MatrixMap<T> map;
+    bool fresh;
+  };
+  GradTarget grad_target(int id);
   // grad(id) += expression, or = on its first contribution of the pass (no zeroing pass). Does
   // nothing when node `id` needs no gradient.
   template <typename Expr>
