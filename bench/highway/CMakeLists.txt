@@ -8,5 +8,5 @@ mthrl_add_bench(highway_bench
     ${highway_dir}/road.cpp ${highway_dir}/lane_occupancy.cpp ${highway_dir}/idm_mobil.cpp
     ${highway_dir}/collisions.cpp ${highway_dir}/simulation.cpp ${highway_dir}/spawn.cpp
     ${highway_dir}/kinematics_observation.cpp ${highway_dir}/paper_observation.cpp
-    ${highway_dir}/highway_env_reward.cpp ${highway_dir}/paper_reward.cpp)
+    ${highway_dir}/highway_env_reward.cpp ${highway_dir}/paper_reward.cpp ${highway_dir}/env_state.cpp)
 target_include_directories(highway_bench PRIVATE ${highway_dir})

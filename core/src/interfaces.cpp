@@ -1,5 +1,8 @@
 // Out-of-line destructors: they anchor each interface's vtable and type information in
-// libmthrl_core, so the host and every plugin agree on one type identity.
+// libmthrl_core, so the host and every plugin agree on one type identity. Also the defaults of
+// the optional virtuals.
+
+#include <stdexcept>
 
 #include "mthrl/env.hpp"
 #include "mthrl/guidance.hpp"
@@ -11,6 +14,12 @@ namespace mthrl {
 
 PluginObject::~PluginObject() = default;
 Env::~Env() = default;
+void Env::save_state(std::ostream&) const {
+  throw std::logic_error("this env cannot save its state (it does not implement Env::save_state)");
+}
+void Env::load_state(std::istream&) {
+  throw std::logic_error("this env cannot load a state (it does not implement Env::load_state)");
+}
 Policy::~Policy() = default;
 void Policy::setup(const PolicySetup&) {}
 void Policy::observe(const Transition&) {}

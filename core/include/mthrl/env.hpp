@@ -4,6 +4,7 @@
 // elapsed step count, so learners never bootstrap through a time limit as if it were terminal.
 
 #include <cstdint>
+#include <iosfwd>
 #include <span>
 #include <string>
 #include <vector>
@@ -51,6 +52,15 @@ class MTHRL_API Env : public PluginObject {
   virtual void observe(std::span<double> out) const = 0;
   virtual void observe_normalised(std::span<float> out) const = 0;
   virtual const DrivingScene& scene() const = 0;
+
+  // The full dynamic state (everything reset() and step() change), for a bit-exact resume: an
+  // env built from the same config that load_state()s it continues exactly as this one would.
+  // Envs write it with rl::StateWriter (mthrl/rl/state_io.hpp). load_state throws
+  // nn::ArchiveError, naming the source and the problem, for a truncated, corrupt or mismatched
+  // state, and then leaves the env as it was. The defaults throw std::logic_error: an env
+  // without them cannot take part in a resumable run.
+  virtual void save_state(std::ostream& out) const;
+  virtual void load_state(std::istream& in);
 };
 
 }  // namespace mthrl

@@ -17,19 +17,13 @@
 namespace highway {
 namespace {
 
+using testing::highway_config;
 using testing::on_lane;
 using testing::three_lanes;
 
-HighwayConfig config(const std::string& yaml) {
-  mthrl::PluginDescriptor d;
-  d.name = "highway";
-  d.keys = highway_keys();
-  return read_highway_config(mthrl::make_settings(d, yaml, "env"));
-}
-
 std::string config_error(const std::string& yaml) {
   try {
-    config(yaml);
+    highway_config(yaml);
   } catch (const mthrl::ConfigError& e) {
     return e.what();
   }
@@ -52,10 +46,10 @@ TEST(HighwayConfig, RejectsImpossibleSettings) {
 }
 
 TEST(HighwayConfig, ParitySwitchFollowsScenario) {
-  EXPECT_FALSE(config("").parity);
-  EXPECT_TRUE(config("scenario: highway_env").parity);
-  EXPECT_FALSE(config("scenario: highway_env\nparity: off").parity);
-  const HighwayConfig paper = config("");
+  EXPECT_FALSE(highway_config("").parity);
+  EXPECT_TRUE(highway_config("scenario: highway_env").parity);
+  EXPECT_FALSE(highway_config("scenario: highway_env\nparity: off").parity);
+  const HighwayConfig paper = highway_config("");
   EXPECT_TRUE(paper.ego.has_target_speed);
   EXPECT_EQ(paper.ego.target_speed, 18.0);
   EXPECT_FALSE(paper.ego.clip_persists);
@@ -79,7 +73,7 @@ std::vector<double> rollout(HighwayEnvironment& env, std::uint64_t seed) {
 
 TEST(HighwayEnv, SameSeedSameEpisode) {
   for (const char* yaml : {"", "scenario: highway_env"}) {
-    HighwayEnvironment env(config(yaml));
+    HighwayEnvironment env(highway_config(yaml));
     const std::vector<double> a = rollout(env, 11);
     const std::vector<double> b = rollout(env, 12);
     const std::vector<double> c = rollout(env, 11);
@@ -89,7 +83,7 @@ TEST(HighwayEnv, SameSeedSameEpisode) {
 }
 
 TEST(HighwayEnv, RejectsNonFiniteActionsWithoutSideEffects) {
-  HighwayEnvironment env(config(""));
+  HighwayEnvironment env(highway_config(""));
   env.step(std::vector<double>{0.0, 1.0});
   const std::vector<Vehicle> before(env.simulation().vehicles().begin(),
                                     env.simulation().vehicles().end());
@@ -109,7 +103,7 @@ TEST(HighwayEnv, RejectsNonFiniteActionsWithoutSideEffects) {
 }
 
 TEST(HighwayEnv, TruncatesAtDurationAndClipsActions) {
-  HighwayEnvironment env(config("duration: 1\npaper: {vc_ratio: 0.01}"));
+  HighwayEnvironment env(highway_config("duration: 1\npaper: {vc_ratio: 0.01}"));
   mthrl::StepResult r;
   for (int k = 0; k < 10; ++k) r = env.step(std::vector<double>{0.0, 100.0});
   EXPECT_TRUE(r.truncated);
@@ -120,7 +114,7 @@ TEST(HighwayEnv, TruncatesAtDurationAndClipsActions) {
 // --- Paper scenario ---------------------------------------------------------------------------
 
 TEST(HighwayPaperScenario, TrafficAheadAndBehindAtTheConfiguredDensity) {
-  HighwayEnvironment env(config(""));
+  HighwayEnvironment env(highway_config(""));
   int behind = 0, ahead = 0;
   std::vector<int> ego_lanes(3, 0);
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
@@ -148,7 +142,7 @@ TEST(HighwayPaperScenario, TrafficAheadAndBehindAtTheConfiguredDensity) {
 
 TEST(HighwayCreateRandom, SpawnsSingleFileAhead) {
   HighwayEnvironment env(
-      config("scenario: highway_env\nhighway_env: {others_check_collisions: false}"));
+      highway_config("scenario: highway_env\nhighway_env: {others_check_collisions: false}"));
   for (std::uint64_t seed = 0; seed < 10; ++seed) {
     env.reset(seed);
     const auto vehicles = env.simulation().vehicles();

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "env_state.hpp"
 #include "highway_env_reward.hpp"
 #include "kinematics_observation.hpp"
 #include "mthrl/driving/math.hpp"
@@ -86,6 +87,22 @@ mthrl::StepResult HighwayEnvironment::step(std::span<const double> action) {
   result.elapsed_steps = steps_;
   last_command_ = command;
   return result;
+}
+
+void HighwayEnvironment::save_state(std::ostream& out) const {
+  const auto vehicles = sim_.vehicles();
+  const EnvState state{
+      {vehicles.begin(), vehicles.end()}, clock_.time(), clock_.frames(), steps_, last_command_};
+  write_env_state(state, config_.lanes, out);
+}
+
+void HighwayEnvironment::load_state(std::istream& in) {
+  EnvState state = read_env_state(in, config_.lanes);  // throws before anything changes
+  sim_.reset(std::move(state.vehicles));
+  clock_.restore(state.time, state.frames);
+  steps_ = state.steps;
+  last_command_ = state.last_command;
+  scene_.refresh(clock_.time());
 }
 
 double HighwayEnvironment::reward(const mthrl::driving::BicycleCommand& command) const {

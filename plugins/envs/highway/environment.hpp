@@ -26,6 +26,9 @@ class HighwayEnvironment final : public mthrl::Env {
   void observe(std::span<double> out) const override;
   void observe_normalised(std::span<float> out) const override;
   const mthrl::DrivingScene& scene() const override { return scene_; }
+  // Vehicles, clock, step count and last command (env_state.hpp).
+  void save_state(std::ostream& out) const override;
+  void load_state(std::istream& in) override;
 
   const Simulation& simulation() const { return sim_; }
   const HighwayConfig& config() const { return config_; }

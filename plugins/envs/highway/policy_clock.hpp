@@ -22,6 +22,8 @@ class PolicyClock {
   double time() const { return time_; }
   std::int64_t frames() const { return frames_; }
   void reset() { time_ = 0, frames_ = 0; }
+  // Continues from a saved time and frame count (a resumed env).
+  void restore(double time, std::int64_t frames) { time_ = time, frames_ = frames; }
 
   // One policy step; `on_frame()` runs after every frame (for per-frame recording).
   template <class OnFrame>

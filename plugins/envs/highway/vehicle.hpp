@@ -51,6 +51,23 @@ struct Vehicle {
   bool is_idm() const { return behaviour == Behaviour::kIdm; }
   double vx() const { return speed * cos_heading; }
   double vy() const { return speed * sin_heading; }
+  // Calls f(name, field) on every field above, in a fixed order: what a saved env state holds
+  // per vehicle (env_state.cpp). A field added to Vehicle must be added here too; the resume
+  // tests in env_state_test.cpp fail when one that matters is missing.
+  template <class Self, class F>
+  static void for_each_field(Self& v, F&& f) {
+    f("x", v.x), f("y", v.y), f("heading", v.heading), f("speed", v.speed);
+    f("cos_heading", v.cos_heading), f("sin_heading", v.sin_heading), f("lane", v.lane);
+    f("command.acceleration", v.command.acceleration), f("command.steering", v.command.steering);
+    f("applied.acceleration", v.applied.acceleration), f("applied.steering", v.applied.steering);
+    f("clip_persists", v.clip_persists), f("check_collisions", v.check_collisions);
+    f("crashed", v.crashed), f("impact_pending", v.impact_pending);
+    f("impact_x", v.impact_x), f("impact_y", v.impact_y), f("behaviour", v.behaviour);
+    f("target_lane", v.target_lane), f("has_target_speed", v.has_target_speed);
+    f("target_speed", v.target_speed), f("delta", v.delta), f("timer", v.timer);
+    f("enable_lane_change", v.enable_lane_change);
+  }
+
   // Refreshes cos/sin of the heading (exact shortcut for the common heading 0).
   void update_direction() {
     cos_heading = heading == 0 ? 1.0 : std::cos(heading);
