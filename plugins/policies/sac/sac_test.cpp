@@ -50,6 +50,7 @@ TEST(PolicySac, LearnsTheDoubleIntegrator) {
 // Q0'(z, a) = z + 2 a, Q1'(z, a) = 0.5 z + a + 0.3; alpha = 0.2.
 TEST(PolicySac, SoftTargetMatchesHandComputation) {
   SacOptions o;
+  o.actor.widths = o.critic.widths = {};  // no hidden layers
   o.gamma = 0.9;
   o.initial_alpha = 0.2;
   auto p = make(o, 5);

@@ -3,9 +3,11 @@
 // replay buffer and the Experience that feeds it, n-step returns, on-policy rollouts with GAE,
 // running normalisation, target-network sync, training cadence, network/optimiser keys, the
 // binary state of save_state/load_state, and the pieces the continuous learners share (action
-// scaling, critic ensembles, tagged replay, the bootstrap hook, scene access for rule policies).
+// scaling, critic ensembles, tagged replay, the bootstrap hook, their OffPolicyActorCritic base,
+// scene access for rule policies).
 
 #include "mthrl/rl/action_scaling.hpp"
+#include "mthrl/rl/actor_critic_options.hpp"
 #include "mthrl/rl/bootstrap_hook.hpp"
 #include "mthrl/rl/critic_ensemble.hpp"
 #include "mthrl/rl/epsilon_greedy.hpp"
@@ -13,6 +15,7 @@
 #include "mthrl/rl/n_step.hpp"
 #include "mthrl/rl/net_keys.hpp"
 #include "mthrl/rl/noise.hpp"
+#include "mthrl/rl/off_policy_actor_critic.hpp"
 #include "mthrl/rl/replay_buffer.hpp"
 #include "mthrl/rl/rng.hpp"
 #include "mthrl/rl/rollout_buffer.hpp"

@@ -1,0 +1,47 @@
+#pragma once
+// The options and config keys every off-policy actor-critic learner shares (td3, sac; see
+// off_policy_actor_critic.hpp). A learner's options struct derives from ActorCriticOptions and
+// adds its own fields; its descriptor declares actor_critic_keys() next to its own keys.
+//
+//   keys:  std::vector<KeySpec> k = {... its own ...};
+//          const std::vector<KeySpec> shared = rl::actor_critic_keys(Td3Options{});
+//          k.insert(k.end(), shared.begin(), shared.end());
+//   read:  Td3Options o;  rl::read_actor_critic(settings, o);  o.ddpg = ...;
+//
+// Keys: gamma, batch_size, buffer_capacity; actor.* and critic.* (network_keys and adam_keys of
+// net_keys.hpp: hidden, activation, lr, lr_final, lr_decay_steps, grad_clip); train.*
+// (train_cadence.hpp); target.* (target_sync.hpp). Their defaults are those of the struct given.
+
+#include <cstdint>
+#include <vector>
+
+#include "mthrl/config/key_spec.hpp"
+#include "mthrl/config/settings.hpp"
+#include "mthrl/export.hpp"
+#include "mthrl/nn/adam.hpp"
+#include "mthrl/nn/mlp.hpp"
+#include "mthrl/rl/target_sync.hpp"
+#include "mthrl/rl/train_cadence.hpp"
+
+namespace mthrl::rl {
+
+struct ActorCriticOptions {
+  // Hidden widths and activation; the input and output sizes are set in setup().
+  nn::MlpSpec actor = {.widths = {256, 256}, .hidden_activation = nn::Activation::kRelu};
+  nn::MlpSpec critic = {.widths = {256, 256}, .hidden_activation = nn::Activation::kRelu};
+  nn::AdamOptions actor_adam = {.lr = nn::LrSchedule::constant(3e-4)};
+  nn::AdamOptions critic_adam = {.lr = nn::LrSchedule::constant(3e-4)};
+  double actor_grad_clip = 0;  // global gradient-norm clips; 0: none
+  double critic_grad_clip = 0;
+  double gamma = 0.99;
+  int batch_size = 256;
+  std::int64_t buffer_capacity = 100'000;
+  TrainCadence cadence = {.start = 1000, .every = 1, .gradient_steps = 1};
+  TargetSync target = {.mode = TargetMode::kPolyak, .tau = 0.005};
+};
+
+MTHRL_API std::vector<KeySpec> actor_critic_keys(const ActorCriticOptions& defaults);
+// Sets every field of `options` from the keys above; leaves a derived struct's own fields alone.
+MTHRL_API void read_actor_critic(const Settings& settings, ActorCriticOptions& options);
+
+}  // namespace mthrl::rl

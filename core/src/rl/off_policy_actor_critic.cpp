@@ -1,0 +1,156 @@
+#include "mthrl/rl/off_policy_actor_critic.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "mthrl/rl/net_keys.hpp"
+
+namespace mthrl::rl {
+
+OffPolicyActorCritic::OffPolicyActorCritic(const ActorCriticOptions& options, std::string name,
+                                           int critics)
+    : options_(options), name_(std::move(name)), critic_count_(critics) {}
+
+void OffPolicyActorCritic::require_setup(const char* call) const {
+  if (!actor_) throw std::logic_error(fmt::format("{}: {}() before setup()", name_, call));
+}
+
+void OffPolicyActorCritic::setup(const PolicySetup& setup) {
+  if (setup.options != 0 || setup.continuous.size() == 0 || setup.observation_size == 0) {
+    throw std::invalid_argument(name_ + ": needs observations and a continuous action, no options");
+  }
+  scaling_ = ActionScaling(setup.continuous);
+  action_size_ = static_cast<int>(setup.continuous.size());
+  const int obs = static_cast<int>(setup.observation_size);
+  // The actor draws its initial weights first, then the critics: one stream, fixed order.
+  std::mt19937_64 init(derive_seed(setup.seed, "init"));
+  actor_.emplace(actor_spec(obs, action_size_), init);
+  actor_adam_ = std::make_unique<nn::Adam>(actor_->parameters(), options_.actor_adam);
+  critics_ = std::make_unique<CriticEnsemble>(
+      critic_count_,
+      sized_network(options_.critic, obs + action_size_, 1, nn::Activation::kIdentity),
+      options_.critic_adam, init, options_.critic_grad_clip);
+  replay_ = std::make_unique<TaggedReplay>(obs, action_size_, options_.buffer_capacity);
+  explore_rng_ = Rng(derive_seed(setup.seed, "explore"));
+  replay_rng_ = Rng(derive_seed(setup.seed, "replay"));
+  observed_ = critic_updates_ = 0;
+  unit_.resize(action_size_);
+  setup_more(setup);
+}
+
+void OffPolicyActorCritic::act(std::span<const float> observation, ActMode mode,
+                               PolicyOutput& out) {
+  require_setup("act");
+  if (mode == ActMode::kExplore && observed_ < options_.cadence.start) {
+    for (float& u : unit_) u = static_cast<float>(explore_rng_.uniform(-1.0, 1.0));
+  } else {
+    act_in_ = Eigen::Map<const nn::Matrix>(observation.data(), 1,
+                                           static_cast<Eigen::Index>(observation.size()));
+    act_tape_.clear();
+    act_unit(act_tape_, act_tape_.input(act_in_), mode, unit_);
+  }
+  scaling_.to_physical(unit_, out.continuous_only(action_size_));
+}
+
+void OffPolicyActorCritic::observe(const Transition& t) {
+  require_setup("observe");
+  scaling_.to_unit(t.action.continuous, unit_);
+  replay_->add(t, unit_, observed_);
+  ++observed_;
+}
+
+UpdateStats OffPolicyActorCritic::update() {
+  require_setup("update");
+  UpdateStats stats;
+  const int due = options_.cadence.due(observed_, replay_->size(), options_.batch_size);
+  double critic_loss = 0, actor_loss = 0;
+  for (int i = 0; i < due; ++i) {
+    const TaggedBatch& batch = sample_batch();
+    compute_targets(batch, y_);
+    critic_loss = train_critics(batch, y_);
+    if (const std::optional<double> loss = improve_policy(batch)) actor_loss = *loss;
+  }
+  stats.updates = due;
+  if (due > 0) {
+    stats.values = {{"critic_loss", critic_loss}, {"actor_loss", actor_loss}};
+    add_stats(stats.values);
+  }
+  return stats;
+}
+
+const TaggedBatch& OffPolicyActorCritic::sample_batch() {
+  replay_->sample(options_.batch_size, replay_rng_, batch_);
+  return batch_;
+}
+
+void OffPolicyActorCritic::compute_targets(const TaggedBatch& batch, nn::Matrix& y) {
+  const BootstrapBatch view{batch.sequence, batch.rows.reward, batch.rows.terminated,
+                            batch.rows.steps};
+  next_obs_ = batch.rows.next_observation;
+  if (hook_.rewrite_next_observation) hook_.rewrite_next_observation(view, next_obs_);
+  target_tape_.clear();
+  next_actions(target_tape_, next_obs_, next_action_);
+  critics_->target_min(target_tape_, next_obs_, next_action_, next_value_);
+  correct_next_value(next_value_);
+  if (hook_.rewrite_next_value) hook_.rewrite_next_value(view, next_obs_, next_value_);
+  batch.rows.bootstrap_discount(options_.gamma, discount_);
+  y = batch.rows.reward + discount_.cwiseProduct(next_value_);
+}
+
+void OffPolicyActorCritic::correct_next_value(nn::Matrix&) {}
+
+void OffPolicyActorCritic::add_stats(std::vector<std::pair<std::string, double>>&) const {}
+
+double OffPolicyActorCritic::train_critics(const TaggedBatch& batch, const nn::Matrix& y) {
+  ++critic_updates_;
+  return critics_->train(critic_tape_, batch.rows.observation, batch.action, y);
+}
+
+double OffPolicyActorCritic::actor_step(
+    const TaggedBatch& batch, const std::function<nn::Var(nn::Tape& tape, nn::Var z)>& loss_of) {
+  // Frozen critics pass the gradient through to the actor without collecting their own.
+  critics_->set_frozen(true);
+  actor_tape_.clear();
+  const nn::Var loss = loss_of(actor_tape_, actor_tape_.input(batch.rows.observation));
+  actor_adam_->zero_grad();
+  actor_tape_.backward(loss);
+  if (options_.actor_grad_clip > 0) {
+    nn::clip_grad_norm(actor_->parameters(), static_cast<float>(options_.actor_grad_clip));
+  }
+  actor_adam_->step();
+  critics_->set_frozen(false);
+  return loss.value()(0, 0);
+}
+
+void OffPolicyActorCritic::save_state(std::ostream& out) const {
+  require_setup("save_state");
+  StateWriter w;
+  w.archive().add_parameters("actor", actor_->parameters());
+  actor_adam_->save_state(w.archive(), "actor_adam");
+  critics_->save_state(w, "critics");
+  replay_->save_state(w, "replay");
+  w.add_rng("rng/explore", explore_rng_);
+  w.add_rng("rng/replay", replay_rng_);
+  w.add_int("observed", observed_);
+  w.add_int("critic_updates", critic_updates_);
+  save_more(w);
+  w.write(out);
+}
+
+void OffPolicyActorCritic::load_state(std::istream& in) {
+  require_setup("load_state");
+  const StateReader r = StateReader::read(in, name_ + " state");
+  r.archive().load_parameters("actor", actor_->parameters());
+  actor_adam_->load_state(r.archive(), "actor_adam");
+  critics_->load_state(r, "critics");
+  replay_->load_state(r, "replay");
+  r.read_rng("rng/explore", explore_rng_);
+  r.read_rng("rng/replay", replay_rng_);
+  observed_ = r.read_int("observed");
+  critic_updates_ = r.read_int("critic_updates");
+  load_more(r);
+}
+
+}  // namespace mthrl::rl
