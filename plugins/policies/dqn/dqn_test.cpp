@@ -2,26 +2,22 @@
 
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "dqn_policy.hpp"
 #include "mthrl/config/error.hpp"
-#include "mthrl/config/schema.hpp"
+#include "support/policy_testing.hpp"
 
 namespace mthrl::dqn {
 namespace {
 
 std::unique_ptr<DqnPolicy> make(const std::string& yaml, int observation_size, int options,
                                 std::uint64_t seed) {
-  std::unique_ptr<PluginObject> object = describe().create(make_settings(describe(), yaml));
-  std::unique_ptr<DqnPolicy> policy(dynamic_cast<DqnPolicy*>(object.release()));
   PolicySetup setup;
   setup.observation_size = observation_size;
   setup.options = options;
   setup.seed = seed;
-  policy->setup(setup);
-  return policy;
+  return testing::policy_from_config<DqnPolicy>(describe(), yaml, setup);
 }
 
 // A contextual bandit: context c (one-hot of 3) and option k pay kReward[c][k]; the best option
@@ -152,14 +148,6 @@ TEST(PolicyDqn, DuelingCombinesValueAndCentredAdvantage) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(out.q_values[k], v + a(0, k) - mean_a, 1e-6);
 }
 
-std::string parameters_bytes(QNetwork& net) {
-  std::string bytes;
-  for (const nn::Parameter* p : net.parameters()) {
-    bytes.append(reinterpret_cast<const char*>(p->value.data()), p->value.size() * sizeof(float));
-  }
-  return bytes;
-}
-
 TEST(PolicyDqn, SaveLoadContinueIsBitIdenticalToUninterrupted) {
   const std::string yaml = std::string(kBanditConfig);
   auto straight = make(yaml, 3, 3, 7);
@@ -167,41 +155,35 @@ TEST(PolicyDqn, SaveLoadContinueIsBitIdenticalToUninterrupted) {
 
   auto first = make(yaml, 3, 3, 7);
   run_bandit(*first, 0, 200);
-  std::stringstream state;
-  first->save_state(state);
-  auto resumed = make(yaml, 3, 3, 99);  // another seed: everything must come from the state
-  resumed->load_state(state);
+  auto resumed = testing::resume(std::move(first), make(yaml, 3, 3, 99));
   run_bandit(*resumed, 200, 400);
 
-  EXPECT_EQ(parameters_bytes(straight->q()), parameters_bytes(resumed->q()));
-  EXPECT_EQ(parameters_bytes(straight->q_target()), parameters_bytes(resumed->q_target()));
+  EXPECT_EQ(testing::parameter_bytes(straight->q()), testing::parameter_bytes(resumed->q()));
+  EXPECT_EQ(testing::parameter_bytes(straight->q_target()),
+            testing::parameter_bytes(resumed->q_target()));
   PolicyOutput a, b;
   for (int i = 0; i < 20; ++i) {  // same exploration stream
     straight->act(context(i % 3), ActMode::kExplore, a);
     resumed->act(context(i % 3), ActMode::kExplore, b);
     EXPECT_EQ(a.option, b.option);
   }
-  std::stringstream s1, s2;
-  straight->save_state(s1);
-  resumed->save_state(s2);
-  EXPECT_EQ(s1.str(), s2.str());  // networks, Adam moments, replay, RNG, counters
+  // Networks, Adam moments, replay, RNG, counters.
+  EXPECT_TRUE(testing::same_state(*straight, *resumed));
 }
 
 TEST(PolicyDqn, HardTargetUpdatesCopyEveryPeriod) {
   auto policy = make(
       "{q: {hidden: [8]}, batch_size: 4, train: {start: 4}, target: {update: hard, period: 3}}", 3,
       3, 2);
-  const std::string initial = parameters_bytes(policy->q_target());
+  const std::string initial = testing::parameter_bytes(policy->q_target());
   run_bandit(*policy, 0, 5);  // 2 updates: no copy yet
-  EXPECT_EQ(parameters_bytes(policy->q_target()), initial);
+  EXPECT_EQ(testing::parameter_bytes(policy->q_target()), initial);
   run_bandit(*policy, 5, 6);  // third update: copied
-  EXPECT_EQ(parameters_bytes(policy->q_target()), parameters_bytes(policy->q()));
+  EXPECT_EQ(testing::parameter_bytes(policy->q_target()), testing::parameter_bytes(policy->q()));
 }
 
 TEST(PolicyDqn, RejectsBadSetupAndConfig) {
-  std::unique_ptr<PluginObject> object = describe().create(make_settings(describe(), "{}"));
-  auto* policy = dynamic_cast<DqnPolicy*>(object.get());
-  ASSERT_NE(policy, nullptr);
+  const auto policy = testing::policy_from_config<DqnPolicy>(describe(), "{}");
   PolicyOutput out;
   EXPECT_THROW(policy->act(std::vector<float>{1}, ActMode::kGreedy, out), std::logic_error);
   EXPECT_THROW(

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "mthrl/config/error.hpp"
@@ -105,33 +104,22 @@ TEST(PolicyPac, ExploresWithinBoundsAndGreedyIsDeterministic) {
   EXPECT_EQ(a.q_values, b.q_values);
 }
 
-std::string parameters_bytes(const nn::Mlp& net) {
-  std::string bytes;
-  for (const nn::Parameter* p : net.parameters()) {
-    bytes.append(reinterpret_cast<const char*>(p->value.data()), p->value.size() * sizeof(float));
-  }
-  return bytes;
-}
-
 TEST(PolicyPac, SaveLoadContinueIsBitIdenticalToUninterrupted) {
   auto straight = make_pac(kBanditConfig, bandit_setup(5));
   run_bandit(*straight, 0, 300);
   auto first = make_pac(kBanditConfig, bandit_setup(5));
   run_bandit(*first, 0, 150);
-  std::stringstream state;
-  first->save_state(state);
-  auto resumed = make_pac(kBanditConfig, bandit_setup(77));  // all must come from the state
-  resumed->load_state(state);
+  auto resumed = testing::resume(std::move(first), make_pac(kBanditConfig, bandit_setup(77)));
   run_bandit(*resumed, 150, 300);
 
-  EXPECT_EQ(parameters_bytes(straight->actor()), parameters_bytes(resumed->actor()));
-  EXPECT_EQ(parameters_bytes(straight->critic()), parameters_bytes(resumed->critic()));
-  EXPECT_EQ(parameters_bytes(straight->critic_target()),
-            parameters_bytes(resumed->critic_target()));
-  std::stringstream s1, s2;
-  straight->save_state(s1);
-  resumed->save_state(s2);
-  EXPECT_EQ(s1.str(), s2.str());  // networks, targets, Adam moments, replay, RNG, counters
+  EXPECT_EQ(testing::parameter_bytes(straight->actor()),
+            testing::parameter_bytes(resumed->actor()));
+  EXPECT_EQ(testing::parameter_bytes(straight->critic()),
+            testing::parameter_bytes(resumed->critic()));
+  EXPECT_EQ(testing::parameter_bytes(straight->critic_target()),
+            testing::parameter_bytes(resumed->critic_target()));
+  // Networks, targets, Adam moments, replay, RNG, counters.
+  EXPECT_TRUE(testing::same_state(*straight, *resumed));
 }
 
 TEST(PolicyPac, RejectsBadSetupAndConfig) {

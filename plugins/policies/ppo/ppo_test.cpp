@@ -3,16 +3,12 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
-#include "mthrl/config/schema.hpp"
-#include "mthrl/rl/double_integrator.hpp"
 #include "ppo_learner.hpp"
+#include "support/policy_testing.hpp"
 
 namespace mthrl::ppo {
 namespace {
-
-constexpr std::array<double, 4> kStarts = {-1.0, -0.5, 0.5, 1.0};
 
 PpoOptions small() {
   PpoOptions o;
@@ -28,24 +24,14 @@ PpoOptions small() {
 }
 
 std::unique_ptr<PpoLearner> make(const PpoOptions& o, std::uint64_t seed = 7) {
-  auto p = std::make_unique<PpoLearner>(o);
-  p->setup(rl::DoubleIntegrator::policy_setup(seed));
-  return p;
-}
-
-std::string state_of(const Policy& p) {
-  std::ostringstream out;
-  p.save_state(out);
-  return out.str();
+  return testing::make_policy<PpoLearner>(rl::DoubleIntegrator::policy_setup(seed), o);
 }
 
 // Doing nothing returns -31.25 averaged over the four starts (see td3_test.cpp) and the
 // untrained greedy policy -48.17; with seed 7 and 40 rollouts of 1000 steps PPO reaches -5.48.
 TEST(PolicyPpo, LearnsTheDoubleIntegrator) {
   auto p = make(small());
-  rl::DoubleIntegrator env(1);
-  rl::run_training(*p, env, 40'000);
-  EXPECT_GT(rl::greedy_return(*p, kStarts), -6.0);
+  EXPECT_GT(testing::trained_greedy_return(*p, 40'000), -6.0);
 }
 
 // Time limits are not terminal: the rollout keeps V(z') of a truncated step, which GAE
@@ -88,23 +74,16 @@ TEST(PolicyPpo, StoresTheSampledActionItsLogProbAndBothValues) {
 }
 
 TEST(PolicyPpo, ResumedTrainingIsBitIdentical) {
+  // Saved after one update and 300 steps of the next rollout; the resumed run crosses the
+  // update at step 2000.
   const PpoOptions o = small();
-  auto straight = make(o);
-  rl::DoubleIntegrator env_a(1);
-  rl::run_training(*straight, env_a, 2500);
-  auto first = make(o);
-  rl::DoubleIntegrator env_b(1);
-  rl::run_training(*first, env_b, 1300);  // one update done, 300 steps of the next rollout
-  std::istringstream saved(state_of(*first));
-  first.reset();
-  auto resumed = make(o, 999);
-  resumed->load_state(saved);
-  rl::run_training(*resumed, env_b, 1200);                 // crosses the update at step 2000
-  EXPECT_TRUE(state_of(*resumed) == state_of(*straight));  // bytes; EXPECT_EQ would dump them
+  const auto run = testing::train_straight_and_resumed<PpoLearner>(
+      [&](std::uint64_t seed) { return make(o, seed); }, 1300, 2500);
+  EXPECT_TRUE(testing::same_state(*run.resumed, *run.straight));
   PolicyOutput a, b;
   const std::vector<float> z = {0.3f, 0.1f};
-  straight->act(z, ActMode::kExplore, a);
-  resumed->act(z, ActMode::kExplore, b);
+  run.straight->act(z, ActMode::kExplore, a);
+  run.resumed->act(z, ActMode::kExplore, b);
   EXPECT_EQ(a.continuous, b.continuous);
 }
 
@@ -133,16 +112,14 @@ TEST(PolicyPpo, DescriptorHasTheSpecDefaultsAndReadsEveryKey) {
   EXPECT_EQ(d.real("gamma"), 0.95);
   EXPECT_EQ(d.real("gae_lambda"), 0.95);
   EXPECT_EQ(d.string("actor.activation"), "leaky_relu");
-  const Settings s =
-      make_settings(describe(), "{actor: {hidden: [8]}, log_std_init: -2, rollout: 64}");
-  std::unique_ptr<PluginObject> object = describe().create(s);
-  auto& p = dynamic_cast<PpoLearner&>(*object);
-  p.setup(rl::DoubleIntegrator::policy_setup(1));
-  EXPECT_EQ(p.actor().num_layers(), 2);
-  EXPECT_EQ(p.actor().spec().output_activation, nn::Activation::kTanh);
-  EXPECT_EQ(p.critic().num_layers(), 3);
-  EXPECT_EQ(p.log_std().value(0, 0), -2.0f);
-  EXPECT_EQ(p.rollout().capacity(), 64);
+  const auto p = testing::policy_from_config<PpoLearner>(
+      describe(), "{actor: {hidden: [8]}, log_std_init: -2, rollout: 64}",
+      rl::DoubleIntegrator::policy_setup(1));
+  EXPECT_EQ(p->actor().num_layers(), 2);
+  EXPECT_EQ(p->actor().spec().output_activation, nn::Activation::kTanh);
+  EXPECT_EQ(p->critic().num_layers(), 3);
+  EXPECT_EQ(p->log_std().value(0, 0), -2.0f);
+  EXPECT_EQ(p->rollout().capacity(), 64);
 }
 
 }  // namespace

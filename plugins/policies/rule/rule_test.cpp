@@ -3,9 +3,9 @@
 #include <memory>
 #include <numbers>
 
-#include "mthrl/config/schema.hpp"
 #include "mthrl/tracking/straight_road_scene.hpp"
 #include "rule_policy.hpp"
+#include "support/policy_testing.hpp"
 
 namespace mthrl::rule {
 namespace {
@@ -13,13 +13,10 @@ namespace {
 constexpr double kMaxSteer = std::numbers::pi / 6;
 
 std::unique_ptr<Policy> make(const std::string& yaml, double max_acceleration = 3.0) {
-  std::unique_ptr<PluginObject> object = describe().create(make_settings(describe(), yaml));
-  std::unique_ptr<Policy> policy(dynamic_cast<Policy*>(object.release()));
   PolicySetup setup;
   setup.observation_size = 42;
   setup.continuous = {{-kMaxSteer, -max_acceleration}, {kMaxSteer, max_acceleration}};
-  policy->setup(setup);
-  return policy;
+  return testing::policy_from_config<Policy>(describe(), yaml, setup);
 }
 
 // Ego in lane 1 (centre y = 4) of a 3-lane road, 0.5 m towards lane 2, heading 0.05 rad.
@@ -92,8 +89,8 @@ TEST(PolicyRule, SteeringIsClippedToTheActionBound) {
 }
 
 TEST(PolicyRule, RefusesOtherSpacesAndUnboundUse) {
-  std::unique_ptr<PluginObject> object = describe().create(make_settings(describe(), "{}"));
-  auto& policy = dynamic_cast<Policy&>(*object);
+  const auto object = testing::policy_from_config<Policy>(describe(), "{}");
+  Policy& policy = *object;
   PolicyOutput out;
   EXPECT_THROW(policy.act({}, ActMode::kGreedy, out), std::logic_error);
   PolicySetup discrete;

@@ -3,47 +3,30 @@
 #include <array>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
-#include "mthrl/config/schema.hpp"
-#include "mthrl/rl/double_integrator.hpp"
 #include "sac_learner.hpp"
+#include "support/policy_testing.hpp"
 
 namespace mthrl::sac {
 namespace {
 
-constexpr std::array<double, 4> kStarts = {-1.0, -0.5, 0.5, 1.0};
-
+// Small nets and a short warm-up, as in td3's tests, and a low starting temperature.
 SacOptions small() {
   SacOptions o;
-  o.actor.widths = o.critic.widths = {64, 64};
-  o.actor_adam.lr = o.critic_adam.lr = o.alpha_adam.lr = nn::LrSchedule::constant(1e-3);
-  o.gamma = 0.98;
-  o.batch_size = 64;
-  o.buffer_capacity = 20'000;
-  o.cadence.start = 500;
+  testing::use_small_actor_critic(o);
+  o.alpha_adam.lr = nn::LrSchedule::constant(1e-3);
   o.initial_alpha = 0.1;
   return o;
 }
 
 std::unique_ptr<SacLearner> make(const SacOptions& o, std::uint64_t seed = 7) {
-  auto p = std::make_unique<SacLearner>(o);
-  p->setup(rl::DoubleIntegrator::policy_setup(seed));
-  return p;
-}
-
-std::string state_of(const Policy& p) {
-  std::ostringstream out;
-  p.save_state(out);
-  return out.str();
+  return testing::make_policy<SacLearner>(rl::DoubleIntegrator::policy_setup(seed), o);
 }
 
 // Doing nothing returns -31.25 (see td3_test.cpp); with seed 7 and 6000 steps SAC reaches -6.04.
 TEST(PolicySac, LearnsTheDoubleIntegrator) {
   auto p = make(small());
-  rl::DoubleIntegrator env(1);
-  rl::run_training(*p, env, 6000);
-  EXPECT_GT(rl::greedy_return(*p, kStarts), -7.0);
+  EXPECT_GT(testing::trained_greedy_return(*p, 6000), -7.0);
 }
 
 // Tiny nets with set weights on observations (z, 0): actor mean 0.5 z, log-std log 0.3;
@@ -91,22 +74,14 @@ TEST(PolicySac, ActorUpdateRaisesTheSoftValueAndLeavesTheCriticsUntouched) {
   rl::DoubleIntegrator env(1);
   rl::run_training(*p, env, 700);
   const rl::TaggedBatch batch = p->sample_batch();
-  std::vector<nn::Matrix> before;
-  for (int i = 0; i < 2; ++i) {
-    for (const nn::Parameter* w : p->critics().online(i).parameters()) before.push_back(w->value);
-  }
+  const std::string critics_before = testing::critic_bytes(p->critics());
   // The loss returned is the one before the step; the next call's is after it (another eps
   // draw, so compare with a margin of the same batch: two consecutive steps keep decreasing).
   const double loss0 = p->train_actor_and_alpha(batch);
   p->train_actor_and_alpha(batch);
   const double loss2 = p->train_actor_and_alpha(batch);
   EXPECT_LT(loss2, loss0);  // loss = mean(alpha log pi - min Q): the soft value rises
-  std::size_t k = 0;
-  for (int i = 0; i < 2; ++i) {
-    for (const nn::Parameter* w : p->critics().online(i).parameters()) {
-      EXPECT_TRUE(w->value == before[k++]) << w->name;
-    }
-  }
+  EXPECT_TRUE(testing::critic_bytes(p->critics()) == critics_before);  // bytes: no dump
 }
 
 TEST(PolicySac, AutomaticTemperatureFallsWhenTheEntropyIsHigh) {
@@ -122,28 +97,18 @@ TEST(PolicySac, AutomaticTemperatureFallsWhenTheEntropyIsHigh) {
 
 TEST(PolicySac, ResumedTrainingIsBitIdentical) {
   const SacOptions o = small();
-  auto straight = make(o);
-  rl::DoubleIntegrator env_a(1);
-  rl::run_training(*straight, env_a, 1500);
-  auto first = make(o);
-  rl::DoubleIntegrator env_b(1);
-  rl::run_training(*first, env_b, 800);
-  std::istringstream saved(state_of(*first));
-  first.reset();
-  auto resumed = make(o, 999);
-  resumed->load_state(saved);
-  rl::run_training(*resumed, env_b, 700);
-  EXPECT_EQ(state_of(*resumed), state_of(*straight));
+  const auto run = testing::train_straight_and_resumed<SacLearner>(
+      [&](std::uint64_t seed) { return make(o, seed); }, 800, 1500);
+  EXPECT_TRUE(testing::same_state(*run.resumed, *run.straight));
 }
 
 TEST(PolicySac, DescriptorReadsEveryKey) {
-  const Settings s = make_settings(describe(), "{actor: {hidden: [8]}, initial_alpha: 0.5}");
-  std::unique_ptr<PluginObject> object = describe().create(s);
-  auto& p = dynamic_cast<SacLearner&>(*object);
-  p.setup(rl::DoubleIntegrator::policy_setup(1));
-  EXPECT_EQ(p.actor().num_layers(), 2);
-  EXPECT_EQ(p.actor().output_size(), 2);  // mean and log-std
-  EXPECT_NEAR(p.alpha(), 0.5, 1e-6);
+  const auto p = testing::policy_from_config<SacLearner>(
+      describe(), "{actor: {hidden: [8]}, initial_alpha: 0.5}",
+      rl::DoubleIntegrator::policy_setup(1));
+  EXPECT_EQ(p->actor().num_layers(), 2);
+  EXPECT_EQ(p->actor().output_size(), 2);  // mean and log-std
+  EXPECT_NEAR(p->alpha(), 0.5, 1e-6);
 }
 
 }  // namespace

@@ -2,57 +2,36 @@
 
 #include <array>
 #include <cmath>
-#include <sstream>
 
-#include "mthrl/config/schema.hpp"
-#include "mthrl/rl/double_integrator.hpp"
+#include "support/policy_testing.hpp"
 #include "td3_learner.hpp"
 
 namespace mthrl::td3 {
 namespace {
 
-constexpr std::array<double, 4> kStarts = {-1.0, -0.5, 0.5, 1.0};
-
 // Small nets and a short warm-up so that the double integrator trains in about a second.
 Td3Options small(bool ddpg = false) {
   Td3Options o;
+  testing::use_small_actor_critic(o);
   o.ddpg = ddpg;
-  o.actor.widths = o.critic.widths = {64, 64};
-  o.actor_adam.lr = o.critic_adam.lr = nn::LrSchedule::constant(1e-3);
-  o.gamma = 0.98;
-  o.batch_size = 64;
-  o.buffer_capacity = 20'000;
-  o.cadence.start = 500;
   return o;
 }
 
 std::unique_ptr<Td3Learner> make(const Td3Options& o, std::uint64_t seed = 7) {
-  auto p = std::make_unique<Td3Learner>(o);
-  p->setup(rl::DoubleIntegrator::policy_setup(seed));
-  return p;
-}
-
-std::string state_of(const Policy& p) {
-  std::ostringstream out;
-  p.save_state(out);
-  return out.str();
+  return testing::make_policy<Td3Learner>(rl::DoubleIntegrator::policy_setup(seed), o);
 }
 
 // Doing nothing returns -31.25 averaged over the four starts (-50, -12.5, -12.5, -50); with
 // seed 7 and 6000 steps TD3 reaches -5.81 and DDPG -8.45.
 TEST(PolicyTd3, LearnsTheDoubleIntegrator) {
   auto p = make(small());
-  rl::DoubleIntegrator env(1);
-  rl::run_training(*p, env, 6000);
-  EXPECT_GT(rl::greedy_return(*p, kStarts), -6.5);
+  EXPECT_GT(testing::trained_greedy_return(*p, 6000), -6.5);
 }
 
 TEST(PolicyTd3, DdpgModeLearnsTheDoubleIntegrator) {
   auto p = make(small(true));
   EXPECT_EQ(p->critics().count(), 1);
-  rl::DoubleIntegrator env(1);
-  rl::run_training(*p, env, 6000);
-  EXPECT_GT(rl::greedy_return(*p, kStarts), -9.5);
+  EXPECT_GT(testing::trained_greedy_return(*p, 6000), -9.5);
 }
 
 // Tiny nets with set weights, on observations (z, 0): mu'(z) = tanh(0.5 z + 0.1),
@@ -168,50 +147,31 @@ TEST(PolicyTd3, ActorUpdateRaisesQAndLeavesTheCriticsUntouched) {
     const nn::Var z = tape.input(batch.rows.observation);
     return nn::mean(p->critics().q(0, z, p->actor().forward(z))).value()(0, 0);
   };
-  std::vector<nn::Matrix> before;
-  for (int i = 0; i < 2; ++i) {
-    for (const nn::Parameter* w : p->critics().online(i).parameters()) before.push_back(w->value);
-  }
+  const std::string critics_before = testing::critic_bytes(p->critics());
   const float q0 = q_of_actor();
   p->train_actor(batch);
   EXPECT_GT(q_of_actor(), q0);
-  std::size_t k = 0;
-  for (int i = 0; i < 2; ++i) {
-    for (const nn::Parameter* w : p->critics().online(i).parameters()) {
-      EXPECT_TRUE(w->value == before[k++]) << w->name;
-    }
-  }
+  EXPECT_TRUE(testing::critic_bytes(p->critics()) == critics_before);  // bytes: no dump
 }
 
+// Save after 800 steps, load into a learner of another seed, 700 more: as 1500 in one go.
 TEST(PolicyTd3, ResumedTrainingIsBitIdentical) {
   const Td3Options o = small();
-  auto straight = make(o);
-  rl::DoubleIntegrator env_a(1);
-  rl::run_training(*straight, env_a, 1500);
-
-  auto first = make(o);
-  rl::DoubleIntegrator env_b(1);
-  rl::run_training(*first, env_b, 800);
-  std::istringstream saved(state_of(*first));
-  first.reset();
-  auto resumed = make(o, 999);  // another seed: everything must come from the state
-  resumed->load_state(saved);
-  rl::run_training(*resumed, env_b, 700);
-  EXPECT_EQ(state_of(*resumed), state_of(*straight));
+  const auto run = testing::train_straight_and_resumed<Td3Learner>(
+      [&](std::uint64_t seed) { return make(o, seed); }, 800, 1500);
+  EXPECT_TRUE(testing::same_state(*run.resumed, *run.straight));
 }
 
 TEST(PolicyTd3, DescriptorReadsEveryKey) {
-  const Settings s =
-      make_settings(describe(),
-                    "{mode: ddpg, actor: {hidden: [8], lr_final: 1e-4, lr_decay_steps: 100}, "
-                    "critic: {hidden: [8, 4], grad_clip: 1}}");
-  std::unique_ptr<PluginObject> object = describe().create(s);
-  auto& p = dynamic_cast<Td3Learner&>(*object);
-  p.setup(rl::DoubleIntegrator::policy_setup(1));
-  EXPECT_EQ(p.critics().count(), 1);
-  EXPECT_EQ(p.critics().online(0).num_layers(), 3);
-  EXPECT_EQ(p.actor().num_layers(), 2);
-  EXPECT_TRUE(p.learns());
+  const auto p = testing::policy_from_config<Td3Learner>(
+      describe(),
+      "{mode: ddpg, actor: {hidden: [8], lr_final: 1e-4, lr_decay_steps: 100}, "
+      "critic: {hidden: [8, 4], grad_clip: 1}}",
+      rl::DoubleIntegrator::policy_setup(1));
+  EXPECT_EQ(p->critics().count(), 1);
+  EXPECT_EQ(p->critics().online(0).num_layers(), 3);
+  EXPECT_EQ(p->actor().num_layers(), 2);
+  EXPECT_TRUE(p->learns());
 }
 
 }  // namespace
