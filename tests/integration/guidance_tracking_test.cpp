@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
 #include "mthrl/driving/bicycle.hpp"
 #include "mthrl/tracking/ego_frame.hpp"
+#include "mthrl/tracking/fast_atan.hpp"
 #include "mthrl/tracking/incremental_update.hpp"
 #include "mthrl/tracking/path_guidance.hpp"
 #include "mthrl/tracking/scene_controllers.hpp"
@@ -24,6 +26,42 @@ std::vector<PathPoint> straight_line(double y, double heading = 0) {
     points.push_back({5.0 * j, y + 5.0 * j * std::tan(heading), heading, 20, 0});
   }
   return points;
+}
+
+// fast_atan.hpp's documented accuracy over its whole input range: a dense linear sweep of
+// [-20, 20], a log sweep of 1e-300..1e300 of both signs, the reduction boundaries and infinities.
+TEST(GuidanceFastAtan, MatchesStdAtanTo1e15) {
+  double worst = 0, worst_relative = 0;
+  auto check = [&](double x) {
+    const double error = std::abs(fast_atan(x) - std::atan(x));
+    worst = std::max(worst, error);
+    if (x != 0 && std::abs(x) < 1e-3) {
+      worst_relative = std::max(worst_relative, error / std::abs(std::atan(x)));
+    }
+  };
+  for (int i = -2000000; i <= 2000000; ++i) check(i * 1e-5);
+  for (int e = -300; e < 300; ++e) {
+    for (int k = 0; k < 100; ++k) {
+      const double x = std::pow(10.0, e + k / 100.0);
+      check(x);
+      check(-x);
+    }
+  }
+  for (double x : {0.2679491924311228, 1.0, std::numeric_limits<double>::max(),
+                   std::numeric_limits<double>::denorm_min()}) {
+    check(x);
+    check(std::nextafter(x, 0.0));
+    check(std::nextafter(x, std::numeric_limits<double>::infinity()));
+    check(-x);
+  }
+  RecordProperty("worst_abs_error", std::to_string(worst));
+  EXPECT_LE(worst, 1e-15);
+  EXPECT_LE(worst_relative, 1e-15);
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(fast_atan(inf), std::atan(inf), 1e-15);
+  EXPECT_NEAR(fast_atan(-inf), std::atan(-inf), 1e-15);
+  EXPECT_TRUE(std::signbit(fast_atan(-0.0)));
+  EXPECT_TRUE(std::isnan(fast_atan(std::numeric_limits<double>::quiet_NaN())));
 }
 
 TEST(GuidanceStanley, SteersTowardsThePathAndClips) {

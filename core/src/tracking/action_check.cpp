@@ -7,25 +7,36 @@
 
 namespace mthrl::tracking {
 
-HighAction clamp_action(const HighAction& action, const HighActionSpace& space) {
-  const int count = static_cast<int>(space.options.size());
-  if (action.option < 0 || action.option >= count) {
+void check_action_shape(const HighAction& action, int option_count, std::size_t param_count) {
+  if (action.option < 0 || action.option >= option_count) {
     throw std::invalid_argument("guidance: option " + std::to_string(action.option) +
-                                " is not in [0, " + std::to_string(count) + ")");
+                                " is not in [0, " + std::to_string(option_count) + ")");
   }
-  const HighActionSpace::Option& bounds = space.options[action.option];
-  if (action.params.size() != bounds.low.size()) {
+  if (action.params.size() != param_count) {
     throw std::invalid_argument("guidance: option " + std::to_string(action.option) + " takes " +
-                                std::to_string(bounds.low.size()) + " parameters, got " +
+                                std::to_string(param_count) + " parameters, got " +
                                 std::to_string(action.params.size()));
   }
+}
+
+double clamp_parameter(const HighAction& action, std::size_t index, double low, double high) {
+  const double value = action.params.at(index);
+  if (!std::isfinite(value)) {
+    throw std::invalid_argument("guidance: parameter " + std::to_string(index) + " of option " +
+                                std::to_string(action.option) + " is not finite");
+  }
+  return std::clamp(value, low, high);
+}
+
+HighAction clamp_action(const HighAction& action, const HighActionSpace& space) {
+  const int count = static_cast<int>(space.options.size());
+  // The option is checked before its bounds are looked up.
+  check_action_shape(action, count, action.params.size());
+  const HighActionSpace::Option& bounds = space.options[action.option];
+  check_action_shape(action, count, bounds.low.size());
   HighAction clamped = action;
   for (std::size_t i = 0; i < clamped.params.size(); ++i) {
-    if (!std::isfinite(clamped.params[i])) {
-      throw std::invalid_argument("guidance: parameter " + std::to_string(i) + " of option " +
-                                  std::to_string(action.option) + " is not finite");
-    }
-    clamped.params[i] = std::clamp(clamped.params[i], bounds.low[i], bounds.high[i]);
+    clamped.params[i] = clamp_parameter(action, i, bounds.low[i], bounds.high[i]);
   }
   return clamped;
 }

@@ -11,38 +11,60 @@ std::size_t encoded_size(int option_count, int points) {
 
 namespace {
 
-// value * inverse_scale clipped to [-1, 1]; reciprocals keep divisions out of the loop.
+// value * inverse_scale clipped to [-1, 1]. Reciprocals keep divisions out of the loop; clipping
+// after the conversion to float gives the same float (rounding is monotonic and +-1 exact) and,
+// written as two selects, lets the point loop vectorise.
 float scaled(double value, double inverse_scale) {
-  return static_cast<float>(std::clamp(value * inverse_scale, -1.0, 1.0));
+  const float v = static_cast<float>(value * inverse_scale);
+  const float low = v < -1.0f ? -1.0f : v;
+  return low > 1.0f ? 1.0f : low;
 }
 
 }  // namespace
 
 void encode_guidance(const MotionGuidance& guidance, int option_count, int points,
                      const EncodingOptions& options, std::span<float> out) {
-  if (out.size() != encoded_size(option_count, points)) {
+  GuidanceEncoder(option_count, points, options)(guidance, out);
+}
+
+GuidanceEncoder::GuidanceEncoder(int option_count, int points, const EncodingOptions& options)
+    : option_count_(option_count),
+      points_(points),
+      inverse_x_(1.0 / options.x_scale),
+      inverse_y_(1.0 / options.y_scale),
+      inverse_heading_(1.0 / options.heading_scale),
+      inverse_speed_(1.0 / options.speed_scale) {}
+
+void GuidanceEncoder::operator()(const MotionGuidance& guidance, std::span<float> out) const {
+  if (out.size() != size()) {
     throw std::invalid_argument("encode_guidance: output size differs from encoded_size()");
   }
   if (guidance.points.empty()) throw std::invalid_argument("encode_guidance: no path point");
   const int option = guidance.observed.option;
-  if (option < 0 || option >= option_count) {
+  if (option < 0 || option >= option_count_) {
     throw std::invalid_argument("encode_guidance: observed option out of range");
   }
 
-  std::fill(out.begin(), out.begin() + option_count, 0.0f);
+  std::fill(out.begin(), out.begin() + option_count_, 0.0f);
   out[option] = 1.0f;
-  const double ix = 1.0 / options.x_scale, iy = 1.0 / options.y_scale;
-  const double ih = 1.0 / options.heading_scale;
-  std::size_t i = option_count;
-  out[i++] = scaled(guidance.target.x, ix);
-  out[i++] = scaled(guidance.target.y, iy);
-  out[i++] = scaled(guidance.target.speed, 1.0 / options.speed_scale);
-  for (int j = 0; j < points; ++j) {
-    const std::size_t k = std::min<std::size_t>(j, guidance.points.size() - 1);
-    const PathPoint& p = guidance.points[k];
-    out[i++] = scaled(p.x, ix);
-    out[i++] = scaled(p.y, iy);
-    out[i++] = scaled(p.heading, ih);
+  std::size_t i = option_count_;
+  out[i++] = scaled(guidance.target.x, inverse_x_);
+  out[i++] = scaled(guidance.target.y, inverse_y_);
+  out[i++] = scaled(guidance.target.speed, inverse_speed_);
+  const std::size_t points = static_cast<std::size_t>(points_);
+  const std::size_t kept = std::min(points, guidance.points.size());
+  const PathPoint* p = guidance.points.data();
+  float* o = out.data() + i;
+  for (std::size_t j = 0; j < kept; ++j) {
+    o[3 * j] = scaled(p[j].x, inverse_x_);
+    o[3 * j + 1] = scaled(p[j].y, inverse_y_);
+    o[3 * j + 2] = scaled(p[j].heading, inverse_heading_);
+  }
+  // The free slots repeat the last point.
+  for (std::size_t j = kept; j < points; ++j) {
+    o[3 * j] = o[3 * kept - 3];
+    o[3 * j + 1] = o[3 * kept - 2];
+    o[3 * j + 2] = o[3 * kept - 1];
   }
 }
 

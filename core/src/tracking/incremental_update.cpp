@@ -1,6 +1,7 @@
 #include "mthrl/tracking/incremental_update.hpp"
 
 #include <stdexcept>
+#include <vector>
 
 namespace mthrl::tracking {
 
@@ -21,12 +22,19 @@ void reexpress(MotionGuidance& guidance, const FrenetOrigin& now) {
   const double ds = now.s - guidance.frame.s;
   const double dr = now.r - guidance.frame.r;
   const double dt = now.time - guidance.frame.time;
-  for (PathPoint& p : guidance.points) shift(p, ds, dr, dt);
   shift(guidance.target, ds, dr, dt);
 
+  // Points whose new x would be negative leave from the front (the last one stays); the others
+  // are shifted and moved forward in the same pass.
+  std::vector<PathPoint>& points = guidance.points;
   std::size_t passed = 0;
-  while (passed + 1 < guidance.points.size() && guidance.points[passed].x < 0) ++passed;
-  guidance.points.erase(guidance.points.begin(), guidance.points.begin() + passed);
+  while (passed + 1 < points.size() && points[passed].x - ds < 0) ++passed;
+  for (std::size_t j = passed; j < points.size(); ++j) {
+    PathPoint p = points[j];
+    shift(p, ds, dr, dt);
+    points[j - passed] = p;
+  }
+  points.resize(points.size() - passed);
   guidance.frame = now;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mthrl/tracking/fast_atan.hpp"
+
 namespace mthrl::tracking {
 
 QuinticConditions target_conditions(double heading, double distance, double lateral) {
@@ -12,11 +14,14 @@ QuinticConditions target_conditions(double heading, double distance, double late
 
 namespace {
 
-// The path's point at longitudinal distance x, continued straight past its end.
-PathPoint point_at(const Quintic& path, double x) {
-  const EndState end = path.state(std::min(x, path.length));
-  const double beyond = std::max(0.0, x - path.length);
-  return {x, end.y + end.slope * beyond, std::atan(end.slope), 0.0, 0.0};
+// The point of `path` at longitudinal distance x, continued straight past its end (u = 1 there,
+// exactly). inverse_length = 1 / path.length keeps divisions out of the sampling loop, and
+// selects instead of branches with fast_atan() let that loop vectorise.
+PathPoint point_at(const Quintic& path, double inverse_length, double x) {
+  const double u = x < path.length ? x * inverse_length : 1.0;
+  const double slope = quintic_u1(path.a.data(), u) * inverse_length;
+  const double beyond = x > path.length ? x - path.length : 0.0;
+  return {x, quintic_u0(path.a.data(), u) + slope * beyond, fast_atan(slope), 0.0, 0.0};
 }
 
 }  // namespace
@@ -24,10 +29,11 @@ PathPoint point_at(const Quintic& path, double x) {
 std::vector<PathPoint> sample_path(const Quintic& path, double speed,
                                    const SamplingOptions& options) {
   const double spacing_speed = std::max(options.min_speed, std::abs(speed));
+  const double inverse_length = 1.0 / path.length;
   std::vector<PathPoint> points(options.points);
   for (int j = 0; j < options.points; ++j) {
     const double t = j * options.period;
-    points[j] = point_at(path, t * spacing_speed);
+    points[j] = point_at(path, inverse_length, t * spacing_speed);
     points[j].speed = spacing_speed;
     points[j].time = t;
   }
@@ -40,7 +46,7 @@ MotionGuidance make_path_guidance(const Quintic& path, const FrenetOrigin& frame
   g.frame = frame;
   g.target_lane = target_lane;
   g.points = sample_path(path, speed, options);
-  g.target = point_at(path, path.length);
+  g.target = point_at(path, 1.0 / path.length, path.length);
   g.target.speed = g.points.front().speed;
   g.target.time = path.length / g.target.speed;
   return g;

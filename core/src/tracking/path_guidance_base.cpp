@@ -7,21 +7,26 @@ namespace mthrl::tracking {
 
 PathGuidanceBase::PathGuidanceBase(int option_count, const SamplingOptions& sampling,
                                    const EncodingOptions& encoding)
-    : option_count_(option_count), sampling_(sampling), encoding_(encoding) {}
+    : sampling_(sampling), encoder_(option_count, sampling.points, encoding) {}
 
 PathGuidanceBase::~PathGuidanceBase() = default;
 
 void PathGuidanceBase::update(MotionGuidance& guidance, const DrivingScene& scene) const {
   reexpress(guidance, ego_origin(scene, guidance.frame.lane));
-  guidance.observed = inverse(guidance, scene);
+  inverse_into(guidance, scene, guidance.observed);
 }
 
-std::size_t PathGuidanceBase::encoding_size() const {
-  return encoded_size(option_count_, sampling_.points);
+HighAction PathGuidanceBase::inverse(const MotionGuidance& guidance,
+                                     const DrivingScene& scene) const {
+  HighAction action;
+  inverse_into(guidance, scene, action);
+  return action;
 }
+
+std::size_t PathGuidanceBase::encoding_size() const { return encoder_.size(); }
 
 void PathGuidanceBase::encode(const MotionGuidance& guidance, std::span<float> out) const {
-  encode_guidance(guidance, option_count_, sampling_.points, encoding_, out);
+  encoder_(guidance, out);
 }
 
 }  // namespace mthrl::tracking

@@ -1,6 +1,5 @@
 #include "mthrl/tracking/quintic.hpp"
 
-#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
@@ -21,26 +20,6 @@ double Quintic::curvature(double x) const {
 
 EndState Quintic::state(double x) const { return {y(x), slope(x), second(x)}; }
 
-namespace {
-
-// The 6x6 system in u is the same for every path; it is factorised once.
-const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>>& system() {
-  static const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu = [] {
-    // Rows: y, dy/du, d2y/du2 at u = 0, then at u = 1.
-    Eigen::Matrix<double, 6, 6> m;
-    m << 1, 0, 0, 0, 0, 0,  //
-        0, 1, 0, 0, 0, 0,   //
-        0, 0, 2, 0, 0, 0,   //
-        1, 1, 1, 1, 1, 1,   //
-        0, 1, 2, 3, 4, 5,   //
-        0, 0, 2, 6, 12, 20;
-    return m.partialPivLu();
-  }();
-  return lu;
-}
-
-}  // namespace
-
 Quintic solve_quintic(const QuinticConditions& c) {
   const double values[] = {c.length, c.start.y,   c.start.slope, c.start.second,
                            c.end.y,  c.end.slope, c.end.second};
@@ -49,15 +28,20 @@ Quintic solve_quintic(const QuinticConditions& c) {
   }
   if (c.length <= 0) throw std::invalid_argument("solve_quintic: length must be > 0");
 
+  // The conditions at u = 0 give a0..a2 directly; what is left of y, dy/du and d2y/du2 at u = 1
+  // (p, q, r below) is a 3x3 system in a3..a5 whose inverse is written out.
   const double l = c.length;
-  Eigen::Matrix<double, 6, 1> b;
-  b << c.start.y, c.start.slope * l, c.start.second * l * l, c.end.y, c.end.slope * l,
-      c.end.second * l * l;
-  const Eigen::Matrix<double, 6, 1> coeffs = system().solve(b);
-
   Quintic q;
   q.length = l;
-  for (int i = 0; i < 6; ++i) q.a[i] = coeffs[i];
+  q.a[0] = c.start.y;
+  q.a[1] = c.start.slope * l;
+  q.a[2] = 0.5 * c.start.second * l * l;
+  const double p = c.end.y - q.a[0] - q.a[1] - q.a[2];
+  const double s = c.end.slope * l - q.a[1] - 2 * q.a[2];
+  const double r = c.end.second * l * l - 2 * q.a[2];
+  q.a[3] = 10 * p - 4 * s + 0.5 * r;
+  q.a[4] = -15 * p + 7 * s - r;
+  q.a[5] = 6 * p - 3 * s + 0.5 * r;
   return q;
 }
 

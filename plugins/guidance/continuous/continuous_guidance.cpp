@@ -16,12 +16,30 @@ int nearest_lane(const DrivingScene& scene, const FrenetOrigin& origin, double x
   double wx = 0, wy = 0;
   tracking::frame_to_world(scene, origin, {x, y, 0, 0, 0}, &wx, &wy);
   int best = 0;
+  double best_offset = std::abs(scene.to_frenet(0, wx, wy).r);
   for (int lane = 1; lane < scene.lane_count(); ++lane) {
-    if (std::abs(scene.to_frenet(lane, wx, wy).r) < std::abs(scene.to_frenet(best, wx, wy).r)) {
-      best = lane;
-    }
+    const double offset = std::abs(scene.to_frenet(lane, wx, wy).r);
+    if (offset < best_offset) best = lane, best_offset = offset;
   }
   return best;
+}
+
+// The bounds of (x_g, y_g) from the ego at `origin`.
+struct TargetBounds {
+  tracking::DistanceInterval x;
+  double y_low = 0, y_high = 0;
+};
+
+TargetBounds target_bounds(const DrivingScene& scene, const FrenetOrigin& origin,
+                           const tracking::DistanceBoundsOptions& bounds) {
+  const VehicleState& ego = scene.ego();
+  const int n = scene.lane_count();
+  TargetBounds b;
+  b.x = tracking::distance_bounds(scene.lane_width(ego.lane), ego.speed, bounds);
+  b.y_low = tracking::lane_centre_offset(scene, origin, tracking::target_lane(ego.lane, 0, n));
+  b.y_high = tracking::lane_centre_offset(
+      scene, origin, tracking::target_lane(ego.lane, tracking::kLaneOptionCount - 1, n));
+  return b;
 }
 
 }  // namespace
@@ -30,36 +48,33 @@ ContinuousGuidance::ContinuousGuidance(const Options& options)
     : PathGuidanceBase(1, options.sampling, options.encoding), options_(options) {}
 
 HighActionSpace ContinuousGuidance::action_space(const DrivingScene& scene) const {
-  const VehicleState& ego = scene.ego();
-  const FrenetOrigin origin = tracking::ego_origin(scene, ego.lane);
-  const tracking::DistanceInterval x =
-      tracking::distance_bounds(scene.lane_width(ego.lane), ego.speed, options_.bounds);
-  const int n = scene.lane_count();
-  const double y_low =
-      tracking::lane_centre_offset(scene, origin, tracking::target_lane(ego.lane, 0, n));
-  const double y_high = tracking::lane_centre_offset(
-      scene, origin, tracking::target_lane(ego.lane, tracking::kLaneOptionCount - 1, n));
-  return {{{"target", {x.low, y_low}, {x.high, y_high}}}};
+  const FrenetOrigin origin = tracking::ego_origin(scene, scene.ego().lane);
+  const TargetBounds b = target_bounds(scene, origin, options_.bounds);
+  return {{{"target", {b.x.low, b.y_low}, {b.x.high, b.y_high}}}};
 }
 
 MotionGuidance ContinuousGuidance::build(const HighAction& action,
                                          const DrivingScene& scene) const {
-  const HighAction clamped = tracking::clamp_action(action, action_space(scene));
+  tracking::check_action_shape(action, 1, 2);
   const VehicleState& ego = scene.ego();
   const FrenetOrigin origin = tracking::ego_origin(scene, ego.lane);
-  const double x = clamped.params[0], y = clamped.params[1];
+  const TargetBounds b = target_bounds(scene, origin, options_.bounds);
+  const double x = tracking::clamp_parameter(action, 0, b.x.low, b.x.high);
+  const double y = tracking::clamp_parameter(action, 1, b.y_low, b.y_high);
   const tracking::Quintic path = tracking::solve_quintic(
       tracking::target_conditions(tracking::ego_heading_in_lane(scene, ego.lane), x, y));
 
   MotionGuidance g = tracking::make_path_guidance(path, origin, nearest_lane(scene, origin, x, y),
                                                   ego.speed, options_.sampling);
-  g.action = clamped;
-  g.observed = clamped;
+  g.action = {0, {x, y}};
+  g.observed = g.action;
   return g;
 }
 
-HighAction ContinuousGuidance::inverse(const MotionGuidance& guidance, const DrivingScene&) const {
-  return {0, {std::max(0.0, guidance.target.x), guidance.target.y}};
+void ContinuousGuidance::inverse_into(const MotionGuidance& guidance, const DrivingScene&,
+                                      HighAction& out) const {
+  out.option = 0;
+  out.params.assign({std::max(0.0, guidance.target.x), guidance.target.y});
 }
 
 }  // namespace mthrl::continuous

@@ -25,10 +25,11 @@ class ContinuousGuidance final : public tracking::PathGuidanceBase {
   // Clamps (x_g, y_g) into the bounds; throws std::invalid_argument for NaN/inf parameters.
   // The target lane is the lane whose centre is nearest the target point.
   MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
-  // (0, (max(0, target.x), target.y)) in the current frame.
-  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const override;
 
  private:
+  // inverse(): (0, (max(0, target.x), target.y)) in the current frame.
+  void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
+                    HighAction& out) const override;
   Options options_;
 };
 

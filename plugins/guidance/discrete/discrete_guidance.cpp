@@ -49,7 +49,7 @@ HighActionSpace DiscreteGuidance::action_space(const DrivingScene&) const {
 }
 
 MotionGuidance DiscreteGuidance::build(const HighAction& action, const DrivingScene& scene) const {
-  tracking::clamp_action(action, action_space(scene));
+  tracking::check_action_shape(action, tracking::kLaneOptionCount * speed_count(), 0);
   const VehicleState& ego = scene.ego();
   const int lateral = action.option / speed_count();
   const int speed = options_.speed_options ? action.option % speed_count() : kKeepSpeed;
@@ -70,19 +70,21 @@ MotionGuidance DiscreteGuidance::build(const HighAction& action, const DrivingSc
   const double target_speed = options_.target_speeds[level];
   g.target.speed = target_speed;
   for (PathPoint& p : g.points) p.speed = target_speed;
-  g.action = inverse(g, scene);
+  inverse_into(g, scene, g.action);
   g.observed = g.action;
   return g;
 }
 
-HighAction DiscreteGuidance::inverse(const MotionGuidance& guidance,
-                                     const DrivingScene& scene) const {
+void DiscreteGuidance::inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
+                                    HighAction& out) const {
   const VehicleState& ego = scene.ego();
   const int lateral = tracking::lane_option(ego.lane, guidance.target_lane);
-  if (!options_.speed_options) return {lateral, {}};
+  out.params.clear();
+  out.option = lateral;
+  if (!options_.speed_options) return;
   const int step =
       std::clamp(nearest_level(guidance.target.speed) - nearest_level(ego.speed), -1, 1);
-  return {lateral * speed_count() + kKeepSpeed + step, {}};
+  out.option = lateral * speed_count() + kKeepSpeed + step;
 }
 
 }  // namespace mthrl::discrete

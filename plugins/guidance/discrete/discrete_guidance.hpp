@@ -34,11 +34,12 @@ class DiscreteGuidance final : public tracking::PathGuidanceBase {
   // recorded in guidance.action); an unknown option or any parameter throws
   // std::invalid_argument. Every point's speed is the target speed.
   MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
-  // The lateral option from the ego's lane to the target lane; the speed option from the level
-  // nearest the ego's speed to the target level (keep once the ego has reached it).
-  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const override;
 
  private:
+  // inverse(): the lateral option from the ego's lane to the target lane; the speed option from
+  // the level nearest the ego's speed to the target level (keep once the ego has reached it).
+  void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
+                    HighAction& out) const override;
   int speed_count() const { return options_.speed_options ? 3 : 1; }
   int nearest_level(double speed) const;
   Options options_;

@@ -8,19 +8,38 @@
 
 namespace mthrl::hybrid_quintic {
 
+namespace {
+
+// What option o asks for from the ego at `origin`: its target lane, the lateral offset of that
+// lane's centre and the bounds of a_h.
+struct OptionTarget {
+  int lane = 0;
+  double offset = 0;
+  tracking::DistanceInterval distance;
+};
+
+OptionTarget option_target(const DrivingScene& scene, const FrenetOrigin& origin, int option,
+                           const tracking::DistanceBoundsOptions& bounds) {
+  const VehicleState& ego = scene.ego();
+  OptionTarget t;
+  t.lane = tracking::target_lane(ego.lane, option, scene.lane_count());
+  t.offset = tracking::lane_centre_offset(scene, origin, t.lane);
+  t.distance = tracking::distance_bounds(t.offset, ego.speed, bounds);
+  return t;
+}
+
+}  // namespace
+
 HybridQuinticGuidance::HybridQuinticGuidance(const Options& options)
     : PathGuidanceBase(tracking::kLaneOptionCount, options.sampling, options.encoding),
       options_(options) {}
 
 HighActionSpace HybridQuinticGuidance::action_space(const DrivingScene& scene) const {
-  const VehicleState& ego = scene.ego();
-  const FrenetOrigin origin = tracking::ego_origin(scene, ego.lane);
+  const FrenetOrigin origin = tracking::ego_origin(scene, scene.ego().lane);
   HighActionSpace space;
+  space.options.reserve(tracking::kLaneOptionCount);
   for (int o = 0; o < tracking::kLaneOptionCount; ++o) {
-    const int lane = tracking::target_lane(ego.lane, o, scene.lane_count());
-    const double offset = tracking::lane_centre_offset(scene, origin, lane);
-    const tracking::DistanceInterval d =
-        tracking::distance_bounds(offset, ego.speed, options_.bounds);
+    const tracking::DistanceInterval d = option_target(scene, origin, o, options_.bounds).distance;
     space.options.push_back({tracking::lane_option_name(o), {d.low}, {d.high}});
   }
   return space;
@@ -28,26 +47,28 @@ HighActionSpace HybridQuinticGuidance::action_space(const DrivingScene& scene) c
 
 MotionGuidance HybridQuinticGuidance::build(const HighAction& action,
                                             const DrivingScene& scene) const {
-  const HighAction clamped = tracking::clamp_action(action, action_space(scene));
+  // Only the chosen option's bounds are needed: action_space() would compute all three.
+  tracking::check_action_shape(action, tracking::kLaneOptionCount, 1);
   const VehicleState& ego = scene.ego();
-  const int lane = tracking::target_lane(ego.lane, clamped.option, scene.lane_count());
   const FrenetOrigin origin = tracking::ego_origin(scene, ego.lane);
-  const tracking::QuinticConditions conditions =
-      tracking::target_conditions(tracking::ego_heading_in_lane(scene, ego.lane), clamped.params[0],
-                                  tracking::lane_centre_offset(scene, origin, lane));
+  const OptionTarget target = option_target(scene, origin, action.option, options_.bounds);
+  const double distance =
+      tracking::clamp_parameter(action, 0, target.distance.low, target.distance.high);
+  const tracking::QuinticConditions conditions = tracking::target_conditions(
+      tracking::ego_heading_in_lane(scene, ego.lane), distance, target.offset);
   const BvpResult bvp = solve_quintic_bvp(conditions, options_.bvp);
 
   MotionGuidance g =
-      tracking::make_path_guidance(bvp.path, origin, lane, ego.speed, options_.sampling);
-  g.action = {tracking::lane_option(ego.lane, lane), {bvp.path.length}};
+      tracking::make_path_guidance(bvp.path, origin, target.lane, ego.speed, options_.sampling);
+  g.action = {tracking::lane_option(ego.lane, target.lane), {bvp.path.length}};
   g.observed = g.action;
   return g;
 }
 
-HighAction HybridQuinticGuidance::inverse(const MotionGuidance& guidance,
-                                          const DrivingScene& scene) const {
-  return {tracking::lane_option(scene.ego().lane, guidance.target_lane),
-          {std::max(0.0, guidance.target.x)}};
+void HybridQuinticGuidance::inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
+                                         HighAction& out) const {
+  out.option = tracking::lane_option(scene.ego().lane, guidance.target_lane);
+  out.params.assign(1, std::max(0.0, guidance.target.x));
 }
 
 }  // namespace mthrl::hybrid_quintic

@@ -27,10 +27,11 @@ class HybridQuinticGuidance final : public tracking::PathGuidanceBase {
   // Clamps a_h into the bounds and an option beyond the road edge to "keep" (recorded in
   // guidance.action); throws std::invalid_argument for NaN/inf a_h or an unknown option.
   MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
-  // (lane option from the ego's lane to the target lane, max(0, target.x)).
-  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const override;
 
  private:
+  // inverse(): (lane option from the ego's lane to the target lane, max(0, target.x)).
+  void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
+                    HighAction& out) const override;
   Options options_;
 };
 

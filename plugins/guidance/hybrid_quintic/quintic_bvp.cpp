@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <vector>
 
 namespace mthrl::hybrid_quintic {
 
@@ -57,6 +56,18 @@ struct LengthCost {
   }
 };
 
+// |kappa| - 1 / R0 at u on the path (a, l); w^1.5 is written without pow(). Shared by the cost
+// (T = Jet) and the checks below (T = double), so that both see the same number.
+template <class T>
+T curvature_excess(const T* a, const T& l, double u, double radius) {
+  using std::abs;
+  using std::sqrt;
+  const T slope = tracking::quintic_u1(a, T(u)) / l;
+  const T second = tracking::quintic_u2(a, T(u)) / (l * l);
+  const T w = 1.0 + slope * slope;
+  return abs(second / (w * sqrt(w))) - 1.0 / radius;
+}
+
 // Hinges on the excess of |kappa| over 1 / R0 at u = i / samples, i = 0..samples, made
 // dimensionless by R0.
 struct CurvatureCost {
@@ -64,15 +75,12 @@ struct CurvatureCost {
   double radius;
   double weight;
 
+  double u(int i) const { return static_cast<double>(i) / samples; }
+
   template <class T>
   bool operator()(const T* a, const T* length, T* r) const {
-    const T& l = length[0];
     for (int i = 0; i <= samples; ++i) {
-      const T u(static_cast<double>(i) / samples);
-      const T slope = tracking::quintic_u1(a, u) / l;
-      const T second = tracking::quintic_u2(a, u) / (l * l);
-      const T w = 1.0 + slope * slope;
-      const T excess = abs(second / (w * sqrt(w))) - 1.0 / radius;  // w^1.5 without pow()
+      const T excess = curvature_excess(a, length[0], u(i), radius);
       r[i] = excess > T(0.0) ? weight * radius * excess : T(0.0);
     }
     return true;
@@ -81,22 +89,27 @@ struct CurvatureCost {
 
 // The largest |kappa| of the path (a, length) at the cost's sample points.
 double peak_curvature(const CurvatureCost& cost, const double* a, double length) {
-  double peak = 0;
+  double peak = -1.0 / cost.radius;
   for (int i = 0; i <= cost.samples; ++i) {
-    const double u = static_cast<double>(i) / cost.samples;
-    const double slope = tracking::quintic_u1(a, u) / length;
-    const double w = 1.0 + slope * slope;
-    peak = std::max(peak,
-                    std::abs(tracking::quintic_u2(a, u) / (length * length)) / (w * std::sqrt(w)));
+    peak = std::max(peak, curvature_excess(a, length, cost.u(i), cost.radius));
   }
-  return peak;
+  return peak + 1.0 / cost.radius;
 }
 
-// True when no curvature residual is active at (a, length).
+// True when no curvature residual is active at (a, length). As |kappa| <= |d2y/dx2|, a path whose
+// |d2y/du2| stays within L^2 / R0 at every sample passes without a division or square root (the
+// common case); only the others are checked in full.
 bool curvature_feasible(const CurvatureCost& cost, const double* a, double length) {
-  std::vector<double> r(cost.samples + 1);
-  cost(a, &length, r.data());
-  return std::all_of(r.begin(), r.end(), [](double v) { return v == 0.0; });
+  const double limit = length * length / cost.radius;
+  bool within = true;
+  for (int i = 0; i <= cost.samples; ++i) {
+    within &= std::abs(tracking::quintic_u2(a, cost.u(i))) <= limit;
+  }
+  if (within) return true;
+  for (int i = 0; i <= cost.samples; ++i) {
+    if (curvature_excess(a, length, cost.u(i), cost.radius) > 0) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -105,8 +118,9 @@ BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
                             const BvpOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("BvpOptions: " + error);
-  // The closed form checks the conditions for finiteness and a positive length.
-  tracking::solve_quintic(conditions);
+  // The closed form checks the conditions for finiteness and a positive length; it is the start
+  // too unless min_length lengthens the path.
+  const tracking::Quintic closed = tracking::solve_quintic(conditions);
 
   const double requested = std::max(conditions.length, options.min_length);
   double length = requested;
@@ -114,7 +128,8 @@ BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
   auto start_from_closed_form = [&](double at_length) {
     tracking::QuinticConditions start = conditions;
     start.length = length = at_length;
-    const tracking::Quintic q = tracking::solve_quintic(start);
+    const tracking::Quintic q =
+        at_length == conditions.length ? closed : tracking::solve_quintic(start);
     std::copy(q.a.begin(), q.a.end(), a);
   };
   if (options.start == BvpStart::kClosedForm) start_from_closed_form(requested);

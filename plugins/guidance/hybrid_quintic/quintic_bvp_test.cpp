@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 
@@ -40,6 +41,27 @@ double max_abs_curvature(const Quintic& q) {
 
 TEST(GuidanceClosedForm, MeetsBoundaryConditionsTo1e9) {
   for (const QuinticConditions& c : kCases) expect_conditions(solve_quintic(c), c, 1e-9);
+}
+
+TEST(GuidanceClosedForm, MatchesAPivotedLuOfThe6x6System) {
+  // Rows: y, dy/du, d2y/du2 at u = 0, then at u = 1.
+  Eigen::Matrix<double, 6, 6> m;
+  m << 1, 0, 0, 0, 0, 0,  //
+      0, 1, 0, 0, 0, 0,   //
+      0, 0, 2, 0, 0, 0,   //
+      1, 1, 1, 1, 1, 1,   //
+      0, 1, 2, 3, 4, 5,   //
+      0, 0, 2, 6, 12, 20;
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(m);
+  for (const QuinticConditions& c : kCases) {
+    const double l = c.length;
+    Eigen::Matrix<double, 6, 1> b;
+    b << c.start.y, c.start.slope * l, c.start.second * l * l, c.end.y, c.end.slope * l,
+        c.end.second * l * l;
+    const Eigen::Matrix<double, 6, 1> oracle = lu.solve(b);
+    const Quintic q = solve_quintic(c);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(q.a[i], oracle[i], 1e-12 * (1 + std::abs(oracle[i])));
+  }
 }
 
 TEST(GuidanceClosedForm, RejectsNonFiniteOrEmptyConditions) {

@@ -30,4 +30,19 @@ MTHRL_API std::size_t encoded_size(int option_count, int points);
 MTHRL_API void encode_guidance(const MotionGuidance& guidance, int option_count, int points,
                                const EncodingOptions& options, std::span<float> out);
 
+// encode_guidance() for one layout, with the reciprocals of the scales computed once: what a
+// guidance plugin calls every low-level step.
+class MTHRL_API GuidanceEncoder {
+ public:
+  GuidanceEncoder(int option_count, int points, const EncodingOptions& options);
+  std::size_t size() const { return encoded_size(option_count_, points_); }
+  // encode_guidance(guidance, option_count, points, options, out), with the same checks.
+  void operator()(const MotionGuidance& guidance, std::span<float> out) const;
+
+ private:
+  int option_count_;
+  int points_;
+  double inverse_x_, inverse_y_, inverse_heading_, inverse_speed_;
+};
+
 }  // namespace mthrl::tracking

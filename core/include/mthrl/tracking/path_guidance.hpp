@@ -26,8 +26,8 @@ inline constexpr double kMaxStartHeading = 1.0471975511965976;  // pi/3
 MTHRL_API QuinticConditions target_conditions(double heading, double distance, double lateral);
 
 // Points x_j = j * period * v_s, j = 0..points-1, v_s = max(min_speed, speed), each with
-// heading atan(y'), speed v_s and time j * period. Beyond path.length the path goes on straight
-// from its end state (along the target lane when the end slope is 0).
+// heading atan(y') (fast_atan.hpp), speed v_s and time j * period. Beyond path.length the path goes
+// on straight from its end state (along the target lane when the end slope is 0).
 MTHRL_API std::vector<PathPoint> sample_path(const Quintic& path, double speed,
                                              const SamplingOptions& options);
 

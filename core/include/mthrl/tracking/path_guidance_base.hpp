@@ -1,6 +1,6 @@
 #pragma once
 // The part every path-point guidance plugin shares: the incremental update (Eq. 5) and the
-// encoding. A plugin derives from it and writes action_space(), build() and inverse().
+// encoding. A plugin derives from it and writes action_space(), build() and inverse_into().
 
 #include "mthrl/export.hpp"
 #include "mthrl/guidance.hpp"
@@ -13,8 +13,11 @@ class MTHRL_API PathGuidanceBase : public Guidance {
  public:
   ~PathGuidanceBase() override;
 
-  // Re-expresses the guidance about the ego (reexpress()) and sets observed = inverse().
+  // Re-expresses the guidance about the ego (reexpress()) and sets observed = inverse(), in place:
+  // no allocation once the guidance has been built.
   void update(MotionGuidance& guidance, const DrivingScene& scene) const override;
+  // The result of inverse_into() in a new HighAction.
+  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const final;
   std::size_t encoding_size() const override;
   void encode(const MotionGuidance& guidance, std::span<float> out) const override;
 
@@ -22,11 +25,14 @@ class MTHRL_API PathGuidanceBase : public Guidance {
   PathGuidanceBase(int option_count, const SamplingOptions& sampling,
                    const EncodingOptions& encoding);
   const SamplingOptions& sampling() const { return sampling_; }
+  // Psi^-1 (see Guidance::inverse) written into `out`, reusing its parameter storage. `out` may
+  // be guidance.observed itself, so an implementation must not read guidance.observed.
+  virtual void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
+                            HighAction& out) const = 0;
 
  private:
-  int option_count_;
   SamplingOptions sampling_;
-  EncodingOptions encoding_;
+  GuidanceEncoder encoder_;
 };
 
 }  // namespace mthrl::tracking

@@ -54,8 +54,8 @@ struct MTHRL_API Quintic {
   EndState state(double x) const;
 };
 
-// The unique quintic meeting `c` (six linear conditions): an LU solve of the 6x6 system in u
-// (factorised once, as it does not depend on `c`).
+// The unique quintic meeting `c` (six linear conditions): the 6x6 system in u solved in closed
+// form, about 30 flops (the tests check it against a pivoted LU of the system).
 // Throws std::invalid_argument unless c.length > 0 and every condition is finite.
 MTHRL_API Quintic solve_quintic(const QuinticConditions& c);
 
