@@ -9,3 +9,9 @@ target_compile_definitions(guidance_training_bench PRIVATE
                            MTHRL_PLUGIN_DIR="${MTHRL_PLUGIN_OUTPUT_DIRECTORY}")
 add_dependencies(guidance_training_bench mthrl_guidance_hybrid_quintic mthrl_env_highway
                  mthrl_policy_td3)
+
+mthrl_add_bench(guidance_share_bench SOURCES guidance_share_bench.cpp)
+target_compile_definitions(guidance_share_bench PRIVATE
+                           MTHRL_PLUGIN_DIR="${MTHRL_PLUGIN_OUTPUT_DIRECTORY}")
+add_dependencies(guidance_share_bench mthrl_guidance_hybrid_quintic mthrl_guidance_discrete
+                 mthrl_guidance_continuous mthrl_env_highway)
