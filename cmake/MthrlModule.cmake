@@ -49,11 +49,13 @@ endfunction()
 #
 # A GoogleTest executable registered with ctest through gtest_discover_tests. Tests run from the
 # source tree root so that relative fixture paths (../shared/reference/...) resolve the same way
-# for every suite; MTHRL_SOURCE_DIR and MTHRL_BINARY_DIR are passed in as definitions.
+# for every suite; MTHRL_SOURCE_DIR and MTHRL_BINARY_DIR are passed in as definitions, and
+# tests/ is on the include path for the shared helpers ("support/policy_testing.hpp", ...).
 function(mthrl_add_test NAME)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${NAME} ${ARG_SOURCES})
   target_link_libraries(${NAME} PRIVATE mthrl::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  target_include_directories(${NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${NAME} PRIVATE MTHRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              MTHRL_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

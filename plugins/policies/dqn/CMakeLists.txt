@@ -4,7 +4,5 @@ mthrl_add_plugin(dqn KIND policy
 if(TARGET dqn_test)
   # Eigen's AVX-512 kernels trip GCC 12's -Wmaybe-uninitialized (GCC bug 105593).
   target_compile_options(dqn_test PRIVATE -Wno-maybe-uninitialized)
-  # The policy tests' shared helpers: tests/support/policy_testing.hpp.
-  target_include_directories(dqn_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
 target_compile_options(mthrl_policy_dqn PRIVATE -Wno-maybe-uninitialized)

@@ -5,6 +5,4 @@ mthrl_add_plugin(pac KIND policy
 target_compile_options(mthrl_policy_pac PRIVATE -Wno-maybe-uninitialized)
 if(TARGET pac_test)
   target_compile_options(pac_test PRIVATE -Wno-maybe-uninitialized)
-  # The policy tests' shared helpers: tests/support/policy_testing.hpp.
-  target_include_directories(pac_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
