@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace mthrl::nn::detail {
 
@@ -15,15 +16,28 @@ std::string shape(VarT v) {
   return shape(v.rows(), v.cols());
 }
 
-// Throws std::invalid_argument("nn::<op>: <what>") unless `ok`.
-inline void require(bool ok, const char* op, const std::string& what) {
-  if (!ok) throw std::invalid_argument(fmt::format("nn::{}: {}", op, what));
+[[noreturn]] inline void fail(const char* op, const std::string& what) {
+  throw std::invalid_argument(fmt::format("nn::{}: {}", op, what));
+}
+
+// Throws std::invalid_argument("nn::<op>: <what>") unless `ok`. `what` is a string, or a callable
+// returning one: ops run on every step, and formatting a message that is not needed costs as
+// much as a small layer's forward pass.
+template <typename Message>
+void require(bool ok, const char* op, Message&& what) {
+  if (ok) [[likely]]
+    return;
+  if constexpr (std::is_invocable_v<Message>) {
+    fail(op, what());
+  } else {
+    fail(op, std::string(what));
+  }
 }
 
 template <typename VarT>
 void require_same_shape(VarT a, VarT b, const char* op) {
   require(a.rows() == b.rows() && a.cols() == b.cols(), op,
-          fmt::format("shapes {} and {} differ", shape(a), shape(b)));
+          [&] { return fmt::format("shapes {} and {} differ", shape(a), shape(b)); });
 }
 
 }  // namespace mthrl::nn::detail

@@ -136,10 +136,12 @@ template <typename T, typename Op>
 BasicVar<T> binary(BasicVar<T> a, BasicVar<T> b, const char* name) {
   const bool rows_fit = b.rows() == a.rows() || b.rows() == 1;
   const bool cols_fit = b.cols() == a.cols() || b.cols() == 1;
-  detail::require(rows_fit && cols_fit, name,
-                  fmt::format("right operand {} does not broadcast to {} (it may be RxC, 1xC, "
-                              "Rx1 or 1x1)",
-                              detail::shape(b), detail::shape(a)));
+  detail::require(rows_fit && cols_fit, name, [&] {
+    return fmt::format(
+        "right operand {} does not broadcast to {} (it may be RxC, 1xC, "
+        "Rx1 or 1x1)",
+        detail::shape(b), detail::shape(a));
+  });
   BasicTape<T>& tape = a.tape();
   const BasicVar<T> y = tape.record(a.rows(), a.cols(), &backward_binary<T, Op>, {a, b});
   const BasicNode<T>& n = tape.node(y);

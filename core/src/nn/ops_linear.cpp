@@ -60,12 +60,13 @@ void backward_matmul(BasicTape<T>& tape, BasicNode<T>& n) {
 template <typename T>
 BasicVar<T> linear(BasicVar<T> x, BasicVar<T> weight, BasicVar<T> bias, Activation activation,
                    Scalar<T> leaky_slope) {
-  detail::require(
-      x.cols() == weight.rows(), "linear",
-      fmt::format("input {} does not fit weight {}", detail::shape(x), detail::shape(weight)));
-  detail::require(
-      bias.rows() == 1 && bias.cols() == weight.cols(), "linear",
-      fmt::format("bias {} does not fit weight {}", detail::shape(bias), detail::shape(weight)));
+  detail::require(x.cols() == weight.rows(), "linear", [&] {
+    return fmt::format("input {} does not fit weight {}", detail::shape(x), detail::shape(weight));
+  });
+  detail::require(bias.rows() == 1 && bias.cols() == weight.cols(), "linear", [&] {
+    return fmt::format("bias {} does not fit weight {}", detail::shape(bias),
+                       detail::shape(weight));
+  });
   detail::require(leaky_slope >= 0, "linear", "the leaky slope must be >= 0");
   BasicTape<T>& tape = x.tape();
   const BasicVar<T> y =
@@ -83,9 +84,9 @@ BasicVar<T> linear(BasicVar<T> x, BasicVar<T> weight, BasicVar<T> bias, Activati
 
 template <typename T>
 BasicVar<T> matmul(BasicVar<T> a, BasicVar<T> b) {
-  detail::require(
-      a.cols() == b.rows(), "matmul",
-      fmt::format("shapes {} and {} do not multiply", detail::shape(a), detail::shape(b)));
+  detail::require(a.cols() == b.rows(), "matmul", [&] {
+    return fmt::format("shapes {} and {} do not multiply", detail::shape(a), detail::shape(b));
+  });
   BasicTape<T>& tape = a.tape();
   const BasicVar<T> y = tape.record(a.rows(), b.cols(), &backward_matmul<T>, {a, b});
   BasicNode<T>& n = tape.mutable_node(y);

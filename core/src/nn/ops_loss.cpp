@@ -100,7 +100,8 @@ BasicVar<T> mse(BasicVar<T> prediction, BasicVar<T> target) {
 template <typename T>
 BasicVar<T> huber(BasicVar<T> prediction, BasicVar<T> target, Scalar<T> delta) {
   detail::require_same_shape(prediction, target, "huber");
-  detail::require(delta > 0, "huber", fmt::format("delta must be > 0, got {}", delta));
+  detail::require(delta > 0, "huber",
+                  [&] { return fmt::format("delta must be > 0, got {}", delta); });
   const auto error = (prediction.value() - target.value()).array().abs();
   const T value =
       (error <= delta).select(T(0.5) * error.square(), delta * (error - T(0.5) * delta)).mean();
@@ -111,9 +112,10 @@ template <typename T>
 BasicVar<T> gaussian_log_prob(BasicVar<T> x, BasicVar<T> mean, BasicVar<T> log_std) {
   detail::require_same_shape(x, mean, "gaussian_log_prob");
   detail::require((log_std.rows() == x.rows() || log_std.rows() == 1) && log_std.cols() == x.cols(),
-                  "gaussian_log_prob",
-                  fmt::format("log_std {} must be {} or 1x{}", detail::shape(log_std),
-                              detail::shape(x), x.cols()));
+                  "gaussian_log_prob", [&] {
+                    return fmt::format("log_std {} must be {} or 1x{}", detail::shape(log_std),
+                                       detail::shape(x), x.cols());
+                  });
   BasicTape<T>& tape = x.tape();
   const BasicVar<T> y =
       tape.record(x.rows(), 1, &backward_gaussian_log_prob<T>, {x, mean, log_std});

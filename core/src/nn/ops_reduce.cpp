@@ -66,10 +66,11 @@ void backward_row_sum(BasicTape<T>& tape, BasicNode<T>& n) {
 template <typename T>
 BasicVar<T> gather(BasicVar<T> x, const Indices& index) {
   detail::require(index.size() == x.rows(), "gather",
-                  fmt::format("{} indices for {} rows", index.size(), x.rows()));
+                  [&] { return fmt::format("{} indices for {} rows", index.size(), x.rows()); });
   for (Eigen::Index i = 0; i < index.size(); ++i) {
-    detail::require(index[i] >= 0 && index[i] < x.cols(), "gather",
-                    fmt::format("index {} of row {} is outside [0, {})", index[i], i, x.cols()));
+    detail::require(index[i] >= 0 && index[i] < x.cols(), "gather", [&] {
+      return fmt::format("index {} of row {} is outside [0, {})", index[i], i, x.cols());
+    });
   }
   const BasicVar<T> y = record_pick(x);
   BasicNode<T>& n = x.tape().mutable_node(y);

@@ -37,8 +37,9 @@ void backward_reshape(BasicTape<T>& tape, BasicNode<T>& n) {
 
 template <typename T>
 BasicVar<T> concat_cols(BasicVar<T> a, BasicVar<T> b) {
-  detail::require(a.rows() == b.rows(), "concat_cols",
-                  fmt::format("row counts differ: {} and {}", detail::shape(a), detail::shape(b)));
+  detail::require(a.rows() == b.rows(), "concat_cols", [&] {
+    return fmt::format("row counts differ: {} and {}", detail::shape(a), detail::shape(b));
+  });
   BasicTape<T>& tape = a.tape();
   const BasicVar<T> y =
       tape.record(a.rows(), a.cols() + b.cols(), &backward_concat_cols<T>, {a, b});
@@ -50,9 +51,10 @@ BasicVar<T> concat_cols(BasicVar<T> a, BasicVar<T> b) {
 
 template <typename T>
 BasicVar<T> slice_cols(BasicVar<T> x, int begin, int count) {
-  detail::require(
-      begin >= 0 && count > 0 && begin + count <= x.cols(), "slice_cols",
-      fmt::format("columns [{}, {}) are not inside {}", begin, begin + count, detail::shape(x)));
+  detail::require(begin >= 0 && count > 0 && begin + count <= x.cols(), "slice_cols", [&] {
+    return fmt::format("columns [{}, {}) are not inside {}", begin, begin + count,
+                       detail::shape(x));
+  });
   BasicTape<T>& tape = x.tape();
   const BasicVar<T> y = tape.record(x.rows(), count, &backward_slice_cols<T>, {x});
   BasicNode<T>& n = tape.mutable_node(y);
@@ -63,7 +65,8 @@ BasicVar<T> slice_cols(BasicVar<T> x, int begin, int count) {
 
 template <typename T>
 BasicVar<T> repeat_rows(BasicVar<T> x, int times) {
-  detail::require(times >= 1, "repeat_rows", fmt::format("times must be >= 1, got {}", times));
+  detail::require(times >= 1, "repeat_rows",
+                  [&] { return fmt::format("times must be >= 1, got {}", times); });
   BasicTape<T>& tape = x.tape();
   const BasicVar<T> y = tape.record(x.rows() * times, x.cols(), &backward_repeat_rows<T>, {x});
   BasicNode<T>& n = tape.mutable_node(y);

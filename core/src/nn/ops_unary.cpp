@@ -117,7 +117,7 @@ BasicVar<T> square(BasicVar<T> x) {
 
 template <typename T>
 BasicVar<T> clamp(BasicVar<T> x, Scalar<T> lo, Scalar<T> hi) {
-  detail::require(lo <= hi, "clamp", fmt::format("lo {} is above hi {}", lo, hi));
+  detail::require(lo <= hi, "clamp", [&] { return fmt::format("lo {} is above hi {}", lo, hi); });
   Unary<T> u = record_unary(x, &backward_clamp<T>, lo, hi);
   u.y = u.x.max(lo).min(hi);
   return u.var;

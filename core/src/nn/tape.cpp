@@ -110,8 +110,10 @@ typename BasicTape<T>::Var BasicTape<T>::record_view(Var source, int rows, int c
                                                      typename Node::Backward backward) {
   const Node& src = node(source);
   detail::require(static_cast<long>(rows) * cols == static_cast<long>(src.rows) * src.cols, "view",
-                  fmt::format("cannot view {} as {}", detail::shape(src.rows, src.cols),
-                              detail::shape(rows, cols)));
+                  [&] {
+                    return fmt::format("cannot view {} as {}", detail::shape(src.rows, src.cols),
+                                       detail::shape(rows, cols));
+                  });
   T* value = src.value;
   const bool needs_grad = backward != nullptr && src.needs_grad;
   Node& n = push(rows, cols);
@@ -124,9 +126,10 @@ typename BasicTape<T>::Var BasicTape<T>::record_view(Var source, int rows, int c
 template <typename T>
 void BasicTape<T>::backward(Var loss) {
   const Node& n = node(loss);
-  detail::require(n.rows == 1 && n.cols == 1, "backward",
-                  fmt::format("the loss must be 1x1, got {} (pass a seed gradient)",
-                              detail::shape(n.rows, n.cols)));
+  detail::require(n.rows == 1 && n.cols == 1, "backward", [&] {
+    return fmt::format("the loss must be 1x1, got {} (pass a seed gradient)",
+                       detail::shape(n.rows, n.cols));
+  });
   const T one = 1;
   backward(loss, ConstMatrixMap<T>(&one, 1, 1));
 }
@@ -134,11 +137,11 @@ void BasicTape<T>::backward(Var loss) {
 template <typename T>
 void BasicTape<T>::backward(Var output, ConstMatrixRef<T> seed) {
   const Node& out = node(output);
-  detail::require(
-      seed.rows() == out.rows && seed.cols() == out.cols, "backward",
-      fmt::format("seed is {}, output is {}",
-                  detail::shape(static_cast<int>(seed.rows()), static_cast<int>(seed.cols())),
-                  detail::shape(out.rows, out.cols)));
+  detail::require(seed.rows() == out.rows && seed.cols() == out.cols, "backward", [&] {
+    return fmt::format("seed is {}, output is {}",
+                       detail::shape(static_cast<int>(seed.rows()), static_cast<int>(seed.cols())),
+                       detail::shape(out.rows, out.cols));
+  });
   if (!out.needs_grad) {
     throw std::logic_error(
         "nn::backward: the output depends on no variable or trainable parameter");
