@@ -238,7 +238,10 @@ void ArchiveReader::check_matrix(std::string_view name, Eigen::Index rows,
 template <typename T>
 void ArchiveReader::read_matrix(std::string_view name, MatrixR<T>& out) const {
   check_matrix<T>(name, out.rows(), out.cols());
-  std::memcpy(out.data(), bytes_.data() + find(name).offset, sizeof(T) * out.size());
+  // An empty matrix may have no buffer at all, and memcpy from or to null is undefined.
+  if (out.size() > 0) {
+    std::memcpy(out.data(), bytes_.data() + find(name).offset, sizeof(T) * out.size());
+  }
 }
 
 std::int64_t ArchiveReader::read_int(std::string_view name) const {
