@@ -45,15 +45,24 @@ function(mthrl_add_plugin NAME)
   endif()
 endfunction()
 
-# mthrl_add_test(NAME SOURCES src... [LIBS lib...])
+# mthrl_add_test(NAME SOURCES src... [LIBS lib...] [PLUGINS plugin_target...])
 #
-# A GoogleTest executable registered with ctest through gtest_discover_tests. Tests run from the
+# A GoogleTest executable registered with ctest through gtest_discover_tests. PLUGINS are the
+# plugins it loads at run time: it depends on them, and is skipped when MTHRL_ONLY_PLUGINS leaves
+# one of them out. Tests run from the
 # source tree root so that relative fixture paths (../shared/reference/...) resolve the same way
 # for every suite; MTHRL_SOURCE_DIR and MTHRL_BINARY_DIR are passed in as definitions, and
 # tests/ is on the include path for the shared helpers ("support/policy_testing.hpp", ...).
 function(mthrl_add_test NAME)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PLUGINS" ${ARGN})
+  mthrl_plugins_defined(plugins_defined ${ARG_PLUGINS})
+  if(NOT plugins_defined)
+    return()
+  endif()
   add_executable(${NAME} ${ARG_SOURCES})
+  if(ARG_PLUGINS)
+    add_dependencies(${NAME} ${ARG_PLUGINS})
+  endif()
   target_link_libraries(${NAME} PRIVATE mthrl::core GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${NAME} PRIVATE MTHRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -65,10 +74,31 @@ function(mthrl_add_test NAME)
                        TEST_PREFIX "${NAME}.")
 endfunction()
 
-# mthrl_add_bench(NAME SOURCES src... [LIBS lib...]): a Google Benchmark program in bench/.
+# TRUE in OUT when every plugin target named after it is defined (MTHRL_ONLY_PLUGINS may leave
+# some out).
+function(mthrl_plugins_defined OUT)
+  set(${OUT} TRUE PARENT_SCOPE)
+  foreach(plugin IN LISTS ARGN)
+    if(NOT TARGET ${plugin})
+      set(${OUT} FALSE PARENT_SCOPE)
+    endif()
+  endforeach()
+endfunction()
+
+# mthrl_add_bench(NAME SOURCES src... [LIBS lib...] [PLUGINS plugin_target...]): a Google
+# Benchmark program in bench/; PLUGINS as for mthrl_add_test, plus MTHRL_PLUGIN_DIR defined to
+# where they are built.
 function(mthrl_add_bench NAME)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PLUGINS" ${ARGN})
+  mthrl_plugins_defined(plugins_defined ${ARG_PLUGINS})
+  if(NOT plugins_defined)
+    return()
+  endif()
   add_executable(${NAME} ${ARG_SOURCES})
+  if(ARG_PLUGINS)
+    add_dependencies(${NAME} ${ARG_PLUGINS})
+    target_compile_definitions(${NAME} PRIVATE MTHRL_PLUGIN_DIR="${MTHRL_PLUGIN_OUTPUT_DIRECTORY}")
+  endif()
   target_link_libraries(${NAME} PRIVATE mthrl::core benchmark::benchmark ${ARG_LIBS})
   target_compile_definitions(${NAME} PRIVATE MTHRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -1,17 +1,8 @@
-mthrl_add_bench(guidance_bench SOURCES guidance_bench.cpp)
-target_compile_definitions(guidance_bench PRIVATE
-                           MTHRL_PLUGIN_DIR="${MTHRL_PLUGIN_OUTPUT_DIRECTORY}")
-add_dependencies(guidance_bench mthrl_guidance_hybrid_quintic mthrl_guidance_discrete
-                 mthrl_guidance_continuous mthrl_env_highway)
-
-mthrl_add_bench(guidance_training_bench SOURCES guidance_training_bench.cpp)
-target_compile_definitions(guidance_training_bench PRIVATE
-                           MTHRL_PLUGIN_DIR="${MTHRL_PLUGIN_OUTPUT_DIRECTORY}")
-add_dependencies(guidance_training_bench mthrl_guidance_hybrid_quintic mthrl_env_highway
-                 mthrl_policy_td3)
-
-mthrl_add_bench(guidance_share_bench SOURCES guidance_share_bench.cpp)
-target_compile_definitions(guidance_share_bench PRIVATE
-                           MTHRL_PLUGIN_DIR="${MTHRL_PLUGIN_OUTPUT_DIRECTORY}")
-add_dependencies(guidance_share_bench mthrl_guidance_hybrid_quintic mthrl_guidance_discrete
-                 mthrl_guidance_continuous mthrl_env_highway)
+mthrl_add_bench(guidance_bench SOURCES guidance_bench.cpp
+                PLUGINS mthrl_guidance_hybrid_quintic mthrl_guidance_discrete
+                        mthrl_guidance_continuous mthrl_env_highway)
+mthrl_add_bench(guidance_training_bench SOURCES guidance_training_bench.cpp
+                PLUGINS mthrl_guidance_hybrid_quintic mthrl_env_highway mthrl_policy_td3)
+mthrl_add_bench(guidance_share_bench SOURCES guidance_share_bench.cpp
+                PLUGINS mthrl_guidance_hybrid_quintic mthrl_guidance_discrete
+                        mthrl_guidance_continuous mthrl_env_highway)

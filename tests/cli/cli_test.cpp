@@ -199,7 +199,12 @@ TEST(Cli, VersionAndHelp) {
 
 // Every shipped config validates against the bundled plugins, and resolves to a config that
 // validates again (so `--resolved` output can always be fed back to the host).
+// Builds with MTHRL_ONLY_PLUGINS lack plugins that the shipped configs and READMEs name.
+constexpr bool kAllPlugins = MTHRL_ALL_PLUGINS;
+constexpr const char* kNeedsAllPlugins = "needs every plugin; this build has MTHRL_ONLY_PLUGINS";
+
 TEST(Configs, EveryShippedConfigValidates) {
+  if (!kAllPlugins) GTEST_SKIP() << kNeedsAllPlugins;
   int checked = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(
            std::filesystem::path(MTHRL_SOURCE_DIR) / "configs")) {
@@ -217,6 +222,7 @@ TEST(Configs, EveryShippedConfigValidates) {
 // Each bundled plugin's README names every key the plugin declares, so the documented keys stay
 // true to the code (plugins/<kind>s/<name>/README.md; guidance and safety are not pluralised).
 TEST(PluginDocs, EveryDeclaredKeyIsInThePluginsReadme) {
+  if (!kAllPlugins) GTEST_SKIP() << kNeedsAllPlugins;
   Registry registry(Registry::Options{.use_environment = false});
   registry.discover();
   const std::map<PluginKind, std::string> folder = {{PluginKind::kEnv, "envs"},

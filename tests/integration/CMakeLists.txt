@@ -1,4 +1,4 @@
 # Integration suites that cross plugin boundaries.
 mthrl_add_test(guidance_tracking_test SOURCES guidance_tracking_test.cpp)
-mthrl_add_test(guidance_highway_test SOURCES guidance_highway_test.cpp)
-add_dependencies(guidance_highway_test mthrl_env_highway mthrl_guidance_hybrid_quintic)
+mthrl_add_test(guidance_highway_test SOURCES guidance_highway_test.cpp
+               PLUGINS mthrl_env_highway mthrl_guidance_hybrid_quintic)
