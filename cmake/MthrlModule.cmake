@@ -41,7 +41,6 @@ function(mthrl_add_plugin NAME)
   if(ARG_TESTS AND MTHRL_BUILD_TESTS)
     set(lib_sources ${ARG_SOURCES})
     mthrl_add_test(${NAME}_test SOURCES ${ARG_TESTS} ${lib_sources} LIBS ${ARG_LIBS})
-    target_compile_definitions(${NAME}_test PRIVATE MTHRL_PLUGIN_UNDER_TEST)
   endif()
 endfunction()
 
