@@ -85,8 +85,8 @@ function(mthrl_plugins_defined OUT)
 endfunction()
 
 # mthrl_add_bench(NAME SOURCES src... [LIBS lib...] [PLUGINS plugin_target...]): a Google
-# Benchmark program in bench/; PLUGINS as for mthrl_add_test, plus MTHRL_PLUGIN_DIR defined to
-# where they are built.
+# Benchmark program in bench/, with bench/ on its include path ("support/thread_clock.hpp");
+# PLUGINS as for mthrl_add_test, plus MTHRL_PLUGIN_DIR defined to where they are built.
 function(mthrl_add_bench NAME)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PLUGINS" ${ARGN})
   mthrl_plugins_defined(plugins_defined ${ARG_PLUGINS})
@@ -94,6 +94,7 @@ function(mthrl_add_bench NAME)
     return()
   endif()
   add_executable(${NAME} ${ARG_SOURCES})
+  target_include_directories(${NAME} PRIVATE ${PROJECT_SOURCE_DIR}/bench)
   if(ARG_PLUGINS)
     add_dependencies(${NAME} ${ARG_PLUGINS})
     target_compile_definitions(${NAME} PRIVATE MTHRL_PLUGIN_DIR="${MTHRL_PLUGIN_OUTPUT_DIRECTORY}")

@@ -17,7 +17,6 @@
 // snapshot, in alternating order (see the loop).
 
 #include <benchmark/benchmark.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -31,21 +30,16 @@
 #include "mthrl/guidance.hpp"
 #include "mthrl/nn/mlp.hpp"
 #include "mthrl/nn/tape.hpp"
+#include "support/thread_clock.hpp"
 
 namespace {
 
 using mthrl_bench::make;
 using mthrl_bench::sample_action;
+using mthrl_bench::thread_seconds;
 
 constexpr int kPeriod = 10;   // n_max low-level steps per high-level step
 constexpr int kPeriods = 32;  // periods per clocked batch
-
-// The thread's CPU time [s].
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 // The guidance's calls at low-level step `step` of a period, on `scene`.
 void guidance_calls(const mthrl::Guidance& g, const mthrl::DrivingScene& scene, int step,
@@ -144,9 +138,9 @@ void BM_ActingShare(benchmark::State& state, const std::string& name, const std:
       std::istringstream in(snapshot);
       env->load_state(in);
       seed = seed_at_start;
-      const double start = cpu_seconds();
+      const double start = thread_seconds();
       ran = loop.run(with_guidance ? g.get() : nullptr, encodings, seed);
-      return cpu_seconds() - start;
+      return thread_seconds() - start;
     };
     int recorded = 0, ran_with = 0, ran_without = 0;
     timed_run(true, recorded);

@@ -11,13 +11,13 @@
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
-#include <time.h>
 
 #include <algorithm>
 #include <map>
 #include <random>
 
 #include "mthrl/nn/nn.hpp"
+#include "support/thread_clock.hpp"
 #include "train_shapes.hpp"
 #ifdef MTHRL_WITH_LIBTORCH
 #include "libtorch_step.hpp"
@@ -26,13 +26,7 @@
 namespace mthrl::nn::bench {
 namespace {
 
-// CPU time of this thread: single-threaded it equals wall time on an idle machine, and it does
-// not count the time other processes take the core away.
-double thread_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
+using mthrl_bench::thread_seconds;
 
 Matrix uniform(int rows, int cols, std::mt19937_64& rng) {
   std::uniform_real_distribution<float> u(-1, 1);
