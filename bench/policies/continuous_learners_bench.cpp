@@ -51,8 +51,8 @@ void td3(benchmark::State& state, bool ddpg, std::vector<int> hidden, int batch)
   td3::Td3Options o;
   o.ddpg = ddpg;
   o.actor.widths = o.critic.widths = hidden;
-  o.batch_size = batch;
-  o.cadence.start = 1000;
+  o.replay.batch_size = batch;
+  o.replay.train.start = 1000;
   td3::Td3Learner learner(o);
   learner.setup(low_level_setup());
   time_updates(state, learner, 1000);
@@ -61,8 +61,8 @@ void td3(benchmark::State& state, bool ddpg, std::vector<int> hidden, int batch)
 void sac(benchmark::State& state, std::vector<int> hidden, int batch) {
   sac::SacOptions o;
   o.actor.widths = o.critic.widths = hidden;
-  o.batch_size = batch;
-  o.cadence.start = 1000;
+  o.replay.batch_size = batch;
+  o.replay.train.start = 1000;
   sac::SacLearner learner(o);
   learner.setup(low_level_setup());
   time_updates(state, learner, 1000);

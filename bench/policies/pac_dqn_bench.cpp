@@ -59,8 +59,8 @@ void BM_PacUpdate(benchmark::State& state) {
   o.actor_hidden = o.critic_hidden =
       state.range(1) == 2 ? std::vector<int>{width, 128} : std::vector<int>{width, width, width};
   o.multi_pass = state.range(2) == 1;
-  o.batch_size = 128;
-  o.train.start = kWarmup;
+  o.replay.batch_size = 128;
+  o.replay.train.start = kWarmup;
   mthrl::pac::PacPolicy policy(o);
   mthrl::PolicySetup setup;
   setup.observation_size = kObservation;
@@ -82,8 +82,8 @@ void BM_DqnUpdate(benchmark::State& state) {
   mthrl::dqn::Options o;
   o.hidden = {256, 256};
   o.dueling = state.range(0) == 1;
-  o.batch_size = 128;
-  o.train.start = kWarmup;
+  o.replay.batch_size = 128;
+  o.replay.train.start = kWarmup;
   mthrl::dqn::DqnPolicy policy(o);
   mthrl::PolicySetup setup;
   setup.observation_size = kObservation;

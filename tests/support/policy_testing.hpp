@@ -106,10 +106,10 @@ inline std::string critic_bytes(rl::CriticEnsemble& critics) {
 inline void use_small_actor_critic(rl::ActorCriticOptions& options) {
   options.actor.widths = options.critic.widths = {64, 64};
   options.actor_adam.lr = options.critic_adam.lr = nn::LrSchedule::constant(1e-3);
-  options.gamma = 0.98;
-  options.batch_size = 64;
-  options.buffer_capacity = 20'000;
-  options.cadence.start = 500;
+  options.replay.gamma = 0.98;
+  options.replay.batch_size = 64;
+  options.replay.buffer_size = 20'000;
+  options.replay.train.start = 500;
 }
 
 // `steps` exploring steps from the problem's seed 1, then the mean greedy return from rest at

@@ -32,7 +32,7 @@ void OffPolicyActorCritic::setup(const PolicySetup& setup) {
       critic_count_,
       sized_network(options_.critic, obs + action_size_, 1, nn::Activation::kIdentity),
       options_.critic_adam, init, options_.critic_grad_clip);
-  replay_ = std::make_unique<TaggedReplay>(obs, action_size_, options_.buffer_capacity);
+  replay_ = std::make_unique<TaggedReplay>(obs, action_size_, options_.replay.buffer_size);
   explore_rng_ = Rng(derive_seed(setup.seed, "explore"));
   replay_rng_ = Rng(derive_seed(setup.seed, "replay"));
   observed_ = critic_updates_ = 0;
@@ -43,7 +43,7 @@ void OffPolicyActorCritic::setup(const PolicySetup& setup) {
 void OffPolicyActorCritic::act(std::span<const float> observation, ActMode mode,
                                PolicyOutput& out) {
   require_setup("act");
-  if (mode == ActMode::kExplore && observed_ < options_.cadence.start) {
+  if (mode == ActMode::kExplore && observed_ < options_.replay.train.start) {
     for (float& u : unit_) u = static_cast<float>(explore_rng_.uniform(-1.0, 1.0));
   } else {
     act_in_ = Eigen::Map<const nn::Matrix>(observation.data(), 1,
@@ -64,7 +64,7 @@ void OffPolicyActorCritic::observe(const Transition& t) {
 UpdateStats OffPolicyActorCritic::update() {
   require_setup("update");
   UpdateStats stats;
-  const int due = options_.cadence.due(observed_, replay_->size(), options_.batch_size);
+  const int due = options_.replay.train.due(observed_, replay_->size(), options_.replay.batch_size);
   double critic_loss = 0, actor_loss = 0;
   for (int i = 0; i < due; ++i) {
     const TaggedBatch& batch = sample_batch();
@@ -81,7 +81,7 @@ UpdateStats OffPolicyActorCritic::update() {
 }
 
 const TaggedBatch& OffPolicyActorCritic::sample_batch() {
-  replay_->sample(options_.batch_size, replay_rng_, batch_);
+  replay_->sample(options_.replay.batch_size, replay_rng_, batch_);
   return batch_;
 }
 
@@ -95,7 +95,7 @@ void OffPolicyActorCritic::compute_targets(const TaggedBatch& batch, nn::Matrix&
   critics_->target_min(target_tape_, next_obs_, next_action_, next_value_);
   correct_next_value(next_value_);
   if (hook_.rewrite_next_value) hook_.rewrite_next_value(view, next_obs_, next_value_);
-  batch.rows.bootstrap_discount(options_.gamma, discount_);
+  batch.rows.bootstrap_discount(options_.replay.gamma, discount_);
   y = batch.rows.reward + discount_.cwiseProduct(next_value_);
 }
 

@@ -6,6 +6,7 @@ list(APPEND MTHRL_RL_SOURCES
      src/rl/net_keys.cpp
      src/rl/noise.cpp
      src/rl/replay_buffer.cpp
+     src/rl/replay_options.cpp
      src/rl/rng.cpp
      src/rl/running_stats.cpp
      src/rl/schedule.cpp

@@ -22,14 +22,10 @@ std::vector<KeySpec> keys() {
           .doc("Double DQN target (online net selects, target net evaluates); false: max Q_target"),
       KeySpec::choice("loss", "huber", {"huber", "mse"}).doc("TD loss"),
       KeySpec::real("huber_delta", d.huber_delta).above(0).doc("Huber threshold"),
-      KeySpec::real("gamma", d.gamma).in_range(0, 1).doc("discount per low-level step"),
-      KeySpec::integer("batch_size", d.batch_size).in_range(1, 1 << 16).doc("replay batch"),
-      KeySpec::integer("buffer_size", d.buffer_size).at_least(1).doc("replay capacity"),
       KeySpec::integer("n_step", d.n_step).in_range(1, 100).doc("n-step returns; 1: off"),
   });
   append(rl::adam_keys("q", 1e-4));
-  append(rl::train_cadence_keys(d.train));
-  append(rl::target_sync_keys(d.target));
+  append(rl::replay_keys(d.replay));
   append(rl::schedule_keys("epsilon", d.epsilon, "epsilon of epsilon-greedy", 0, 1));
   return k;
 }
@@ -44,12 +40,8 @@ std::unique_ptr<PluginObject> create(const Settings& s) {
   o.double_q = s.boolean("double_q");
   o.loss = s.string("loss") == "mse" ? Loss::kMse : Loss::kHuber;
   o.huber_delta = s.real("huber_delta");
-  o.gamma = s.real("gamma");
-  o.batch_size = static_cast<int>(s.integer("batch_size"));
-  o.buffer_size = s.integer("buffer_size");
   o.n_step = static_cast<int>(s.integer("n_step"));
-  o.train = rl::read_train_cadence(s);
-  o.target = rl::read_target_sync(s);
+  o.replay = rl::read_replay(s);
   o.epsilon = rl::read_schedule(s, "epsilon");
   return std::make_unique<DqnPolicy>(std::move(o));
 }

@@ -16,8 +16,9 @@ void DqnPolicy::setup(const PolicySetup& setup) {
   q_.emplace(spec, init);
   q_target_.emplace(*q_);
   adam_ = std::make_unique<nn::Adam>(q_->parameters(), options_.adam);
-  experience_.emplace(static_cast<int>(setup.observation_size), 0, options_.buffer_size,
-                      options_.n_step, options_.gamma, rl::derive_seed(setup.seed, "replay"));
+  experience_.emplace(static_cast<int>(setup.observation_size), 0, options_.replay.buffer_size,
+                      options_.n_step, options_.replay.gamma,
+                      rl::derive_seed(setup.seed, "replay"));
   explore_ = rl::Rng(rl::derive_seed(setup.seed, "explore"));
   updates_ = 0;
 }
@@ -59,7 +60,7 @@ void DqnPolicy::compute_targets(const rl::ReplayBatch& batch, nn::Matrix& target
   } else {
     nn::row_argmax<float>(q_next_target.value(), next_option_);
   }
-  batch.bootstrap_discount(options_.gamma, discount_);
+  batch.bootstrap_discount(options_.replay.gamma, discount_);
   targets.resize(batch.size(), 1);
   const auto values = q_next_target.value();
   for (int i = 0; i < batch.size(); ++i) {
@@ -83,19 +84,19 @@ double DqnPolicy::train_on(const rl::ReplayBatch& batch) {
   }
   adam_->step();
   ++updates_;
-  options_.target.after_update(updates_, q_target_->parameters(), q_->parameters());
+  options_.replay.target.after_update(updates_, q_target_->parameters(), q_->parameters());
   return loss.value()(0, 0);
 }
 
 UpdateStats DqnPolicy::update() {
   require_setup("update");
   UpdateStats stats;
-  const int due =
-      options_.train.due(experience_->observed(), experience_->stored(), options_.batch_size);
+  const int due = options_.replay.train.due(experience_->observed(), experience_->stored(),
+                                            options_.replay.batch_size);
   if (due == 0) return stats;
   double loss = 0;
   for (int i = 0; i < due; ++i) {
-    experience_->sample(options_.batch_size, batch_);
+    experience_->sample(options_.replay.batch_size, batch_);
     loss += train_on(batch_);
   }
   stats.updates = due;

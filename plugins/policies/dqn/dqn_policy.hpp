@@ -20,15 +20,16 @@ struct Options {
   bool dueling = false;
   nn::AdamOptions adam = {.lr = nn::LrSchedule::constant(1e-4)};
   double grad_clip = 10;  // global norm; 0: none
-  double gamma = 0.95;
-  int batch_size = 128;
-  std::int64_t buffer_size = 40'000;
   int n_step = 1;
   bool double_q = true;
   Loss loss = Loss::kHuber;
   double huber_delta = 1;
-  rl::TrainCadence train = {.start = 500, .every = 1, .gradient_steps = 1};
-  rl::TargetSync target = {.mode = rl::TargetMode::kPolyak, .tau = 0.005, .period = 1000};
+  rl::ReplayOptions replay = {
+      .gamma = 0.95,
+      .batch_size = 128,
+      .buffer_size = 40'000,
+      .train = {.start = 500, .every = 1, .gradient_steps = 1},
+      .target = {.mode = rl::TargetMode::kPolyak, .tau = 0.005, .period = 1000}};
   rl::Schedule epsilon = rl::Schedule::linear(1.0, 0.05, 10'000);
 };
 

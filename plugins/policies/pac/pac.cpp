@@ -26,13 +26,9 @@ std::vector<KeySpec> keys() {
       KeySpec::choice("bounds", "inverting_gradients", {"inverting_gradients", "tanh"})
           .doc("how parameters stay in their bounds: inverting gradients or a tanh output"),
       KeySpec::choice("loss", "mse", {"mse", "huber"}).doc("critic loss"),
-      KeySpec::real("gamma", d.gamma).in_range(0, 1).doc("discount per low-level step"),
-      KeySpec::integer("batch_size", d.batch_size).in_range(1, 1 << 16).doc("replay batch"),
-      KeySpec::integer("buffer_size", d.buffer_size).at_least(1).doc("replay capacity"),
       KeySpec::integer("n_step", d.n_step).in_range(1, 100).doc("n-step returns; 1: off"),
   });
-  append(rl::train_cadence_keys(d.train));
-  append(rl::target_sync_keys(d.target));
+  append(rl::replay_keys(d.replay));
   append(rl::schedule_keys("epsilon", d.epsilon, "epsilon of epsilon-greedy over options", 0, 1));
   append(rl::schedule_keys("param_noise", d.param_noise,
                            "std of the Gaussian parameter noise (normalised [-1, 1] units)", 0,
@@ -53,12 +49,8 @@ std::unique_ptr<PluginObject> create(const Settings& s) {
   o.multi_pass = s.string("architecture") == "multi_pass";
   o.bounds = s.string("bounds") == "tanh" ? BoundMode::kTanh : BoundMode::kInvertingGradients;
   o.huber = s.string("loss") == "huber";
-  o.gamma = s.real("gamma");
-  o.batch_size = static_cast<int>(s.integer("batch_size"));
-  o.buffer_size = s.integer("buffer_size");
   o.n_step = static_cast<int>(s.integer("n_step"));
-  o.train = rl::read_train_cadence(s);
-  o.target = rl::read_target_sync(s);
+  o.replay = rl::read_replay(s);
   o.epsilon = rl::read_schedule(s, "epsilon");
   o.param_noise = rl::read_schedule(s, "param_noise");
   return std::make_unique<PacPolicy>(std::move(o));

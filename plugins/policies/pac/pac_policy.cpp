@@ -44,8 +44,8 @@ void PacPolicy::setup(const PolicySetup& setup) {
   hybrid_.emplace(space_, options_.multi_pass);
   actor_adam_ = std::make_unique<nn::Adam>(actor_->parameters(), options_.actor_adam);
   critic_adam_ = std::make_unique<nn::Adam>(critic_->parameters(), options_.critic_adam);
-  experience_.emplace(obs, space_.size(), options_.buffer_size, options_.n_step, options_.gamma,
-                      rl::derive_seed(setup.seed, "replay"));
+  experience_.emplace(obs, space_.size(), options_.replay.buffer_size, options_.n_step,
+                      options_.replay.gamma, rl::derive_seed(setup.seed, "replay"));
   explore_ = rl::Rng(rl::derive_seed(setup.seed, "explore"));
   updates_ = 0;
   normalised_.assign(space_.size(), 0.0f);
@@ -98,7 +98,7 @@ void PacPolicy::compute_targets(const rl::ReplayBatch& batch, nn::Matrix& target
   const nn::Var next = target_tape_.input(batch.next_observation);
   const nn::Var q_next =
       hybrid_->q_values(*critic_target_, next, bounded_actor(*actor_target_, next));
-  batch.bootstrap_discount(options_.gamma, discount_);
+  batch.bootstrap_discount(options_.replay.gamma, discount_);
   targets = batch.reward + discount_.cwiseProduct(q_next.value().rowwise().maxCoeff());
 }
 
@@ -149,17 +149,19 @@ double PacPolicy::actor_step(const rl::ReplayBatch& batch) {
 UpdateStats PacPolicy::update() {
   require_setup("update");
   UpdateStats stats;
-  const int due =
-      options_.train.due(experience_->observed(), experience_->stored(), options_.batch_size);
+  const int due = options_.replay.train.due(experience_->observed(), experience_->stored(),
+                                            options_.replay.batch_size);
   if (due == 0) return stats;
   double critic_loss = 0, actor_loss = 0;
   for (int i = 0; i < due; ++i) {
-    experience_->sample(options_.batch_size, batch_);
+    experience_->sample(options_.replay.batch_size, batch_);
     critic_loss += critic_step(batch_);
     actor_loss += actor_step(batch_);
     ++updates_;
-    options_.target.after_update(updates_, critic_target_->parameters(), critic_->parameters());
-    options_.target.after_update(updates_, actor_target_->parameters(), actor_->parameters());
+    options_.replay.target.after_update(updates_, critic_target_->parameters(),
+                                        critic_->parameters());
+    options_.replay.target.after_update(updates_, actor_target_->parameters(),
+                                        actor_->parameters());
   }
   const std::int64_t t = experience_->observed();
   stats.updates = due;

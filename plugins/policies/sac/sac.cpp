@@ -18,7 +18,7 @@ std::vector<KeySpec> keys() {
       KeySpec::real("target_entropy", 0)
           .doc("target entropy; 0 means -dim(action), the usual choice"),
   };
-  // gamma, batch_size, buffer_capacity, actor.*, critic.*, train.*, target.*: shared with td3.
+  // gamma, batch_size, buffer_size, actor.*, critic.*, train.*, target.*: shared with td3.
   const std::vector<KeySpec> shared = rl::actor_critic_keys(d);
   k.insert(k.end(), shared.begin(), shared.end());
   return k;

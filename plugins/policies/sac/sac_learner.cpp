@@ -63,7 +63,7 @@ void SacLearner::correct_next_value(nn::Matrix& next_value) { next_value -= entr
 
 std::optional<double> SacLearner::improve_policy(const rl::TaggedBatch& batch) {
   const double loss = train_actor_and_alpha(batch);
-  critics().sync_targets(options_.target, critic_updates());
+  critics().sync_targets(options_.replay.target, critic_updates());
   return loss;
 }
 

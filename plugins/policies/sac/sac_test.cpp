@@ -34,7 +34,7 @@ TEST(PolicySac, LearnsTheDoubleIntegrator) {
 TEST(PolicySac, SoftTargetMatchesHandComputation) {
   SacOptions o;
   o.actor.widths = o.critic.widths = {};  // no hidden layers
-  o.gamma = 0.9;
+  o.replay.gamma = 0.9;
   o.initial_alpha = 0.2;
   auto p = make(o, 5);
   p->actor().weight(0).value << 0.5f, 0.0f, 0.0f, 0.0f;  // 2 x 2: [z, v] -> [mean, log_std]

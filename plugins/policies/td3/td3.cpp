@@ -27,7 +27,7 @@ std::vector<KeySpec> keys() {
           .at_least(1)
           .doc("critic updates per actor update (td3)"),
   };
-  // gamma, batch_size, buffer_capacity, actor.*, critic.*, train.*, target.*: shared with sac.
+  // gamma, batch_size, buffer_size, actor.*, critic.*, train.*, target.*: shared with sac.
   // TD3 does not clip gradients by default.
   const std::vector<KeySpec> shared = rl::actor_critic_keys(d);
   k.insert(k.end(), shared.begin(), shared.end());

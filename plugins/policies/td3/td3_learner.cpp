@@ -43,8 +43,9 @@ std::optional<double> Td3Learner::improve_policy(const rl::TaggedBatch& batch) {
   if (critic_updates() % delay != 0) return std::nullopt;
   const double loss = train_actor(batch);
   // Targets follow in actor updates (README: target.* counts them).
-  critics().sync_targets(options_.target, actor_updates_);
-  options_.target.after_update(actor_updates_, actor_target_->parameters(), actor().parameters());
+  critics().sync_targets(options_.replay.target, actor_updates_);
+  options_.replay.target.after_update(actor_updates_, actor_target_->parameters(),
+                                      actor().parameters());
   return loss;
 }
 

@@ -45,7 +45,7 @@ std::unique_ptr<Td3Learner> tiny(bool ddpg) {
   Td3Options o;
   o.ddpg = ddpg;
   o.actor.widths = o.critic.widths = {};
-  o.gamma = 0.9;
+  o.replay.gamma = 0.9;
   auto p = make(o, kTinySeed);
   p->actor_target().weight(0).value << 0.5f, 0.0f;  // 2 x 1: [z, v] -> a
   p->actor_target().bias(0).value << 0.1f;

@@ -8,11 +8,10 @@
 //          k.insert(k.end(), shared.begin(), shared.end());
 //   read:  Td3Options o;  rl::read_actor_critic(settings, o);  o.ddpg = ...;
 //
-// Keys: gamma, batch_size, buffer_capacity; actor.* and critic.* (network_keys and adam_keys of
-// net_keys.hpp: hidden, activation, lr, lr_final, lr_decay_steps, grad_clip); train.*
-// (train_cadence.hpp); target.* (target_sync.hpp). Their defaults are those of the struct given.
+// Keys: those of replay_options.hpp (gamma, batch_size, buffer_size, train.*, target.*); actor.*
+// and critic.* (network_keys and adam_keys of net_keys.hpp: hidden, activation, lr, lr_final,
+// lr_decay_steps, grad_clip). Their defaults are those of the struct given.
 
-#include <cstdint>
 #include <vector>
 
 #include "mthrl/config/key_spec.hpp"
@@ -20,8 +19,7 @@
 #include "mthrl/export.hpp"
 #include "mthrl/nn/adam.hpp"
 #include "mthrl/nn/mlp.hpp"
-#include "mthrl/rl/target_sync.hpp"
-#include "mthrl/rl/train_cadence.hpp"
+#include "mthrl/rl/replay_options.hpp"
 
 namespace mthrl::rl {
 
@@ -33,11 +31,7 @@ struct ActorCriticOptions {
   nn::AdamOptions critic_adam = {.lr = nn::LrSchedule::constant(3e-4)};
   double actor_grad_clip = 0;  // global gradient-norm clips; 0: none
   double critic_grad_clip = 0;
-  double gamma = 0.99;
-  int batch_size = 256;
-  std::int64_t buffer_capacity = 100'000;
-  TrainCadence cadence = {.start = 1000, .every = 1, .gradient_steps = 1};
-  TargetSync target = {.mode = TargetMode::kPolyak, .tau = 0.005};
+  ReplayOptions replay;
 };
 
 MTHRL_API std::vector<KeySpec> actor_critic_keys(const ActorCriticOptions& defaults);

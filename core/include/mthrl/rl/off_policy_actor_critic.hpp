@@ -4,11 +4,11 @@
 // tagged replay, the unit action box, the explore and replay RNG streams and the counters, and
 // runs the parts that are the same in every such learner:
 //
-//   act       uniform unit actions for the first cadence.start explored transitions (warm-up),
+//   act       uniform unit actions for the first replay.train.start explored transitions (warm-up),
 //             then the learner's act_unit(); scaled to the setup's bounds
 //   observe   the transition into the replay, its action mapped to the unit box
-//   update    cadence.due() times: sample a batch, compute_targets(), train_critics(), then the
-//             learner's improve_policy()
+//   update    replay.train.due() times: sample a batch, compute_targets(), train_critics(), then
+//             the learner's improve_policy()
 //   targets   y = r + gamma^n (1 - d) V with V = min_i Q_i'(z', a') (the learner's a' and
 //             correction), and the two BootstrapHook seams around it (bootstrap_hook.hpp)
 //   state     the shared entries below, then the learner's own (save_more/load_more)

@@ -17,6 +17,7 @@
 #include "mthrl/rl/noise.hpp"
 #include "mthrl/rl/off_policy_actor_critic.hpp"
 #include "mthrl/rl/replay_buffer.hpp"
+#include "mthrl/rl/replay_options.hpp"
 #include "mthrl/rl/rng.hpp"
 #include "mthrl/rl/rollout_buffer.hpp"
 #include "mthrl/rl/running_stats.hpp"

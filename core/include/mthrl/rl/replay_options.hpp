@@ -1,0 +1,36 @@
+#pragma once
+// The options and config keys every replay-based learner shares (dqn, pac, td3, sac): the
+// discount, the batch, the replay's size, when to train and how to sync the target networks.
+// A learner's options hold one ReplayOptions with its own defaults and declare replay_keys()
+// among its keys:
+//
+//   struct Options { rl::ReplayOptions replay = {.gamma = 0.95, .batch_size = 128}; ... };
+//   keys:  append(rl::replay_keys(Options{}.replay));
+//   read:  o.replay = rl::read_replay(settings);
+//
+// Keys: gamma, batch_size, buffer_size; train.* (train_cadence.hpp); target.* (target_sync.hpp).
+// Their defaults are those of the struct given.
+
+#include <cstdint>
+#include <vector>
+
+#include "mthrl/config/key_spec.hpp"
+#include "mthrl/config/settings.hpp"
+#include "mthrl/export.hpp"
+#include "mthrl/rl/target_sync.hpp"
+#include "mthrl/rl/train_cadence.hpp"
+
+namespace mthrl::rl {
+
+struct ReplayOptions {
+  double gamma = 0.99;                 // discount per low-level step
+  int batch_size = 256;                // transitions per gradient step
+  std::int64_t buffer_size = 100'000;  // replay capacity in transitions, preallocated
+  TrainCadence train = {.start = 1000, .every = 1, .gradient_steps = 1};
+  TargetSync target = {.mode = TargetMode::kPolyak, .tau = 0.005};
+};
+
+MTHRL_API std::vector<KeySpec> replay_keys(const ReplayOptions& defaults);
+MTHRL_API ReplayOptions read_replay(const Settings& settings);
+
+}  // namespace mthrl::rl
