@@ -33,11 +33,12 @@ void backward_linear(BasicTape<T>& tape, BasicNode<T>& n) {
   }
   const ConstMatrixMap<T> dz(dz_data, n.rows, n.cols);
   if (w.needs_grad) {
-    detail::add_transposed_product(tape.grad_to_add(n.inputs[1]), x.value_map(), dz, n.scratch);
+    const auto dw = tape.grad_target(n.inputs[1]);
+    detail::transposed_product(dw.map, !dw.fresh, x.value_map(), dz, n.scratch);
   }
   if (x.needs_grad) {
     const auto dx = tape.grad_target(n.inputs[0]);
-    detail::add_product_transposed(dx.map, dx.fresh, dz, w.value_map(), n.staging);
+    detail::product_transposed(dx.map, !dx.fresh, dz, w.value_map(), n.staging);
   }
 }
 
@@ -48,10 +49,11 @@ void backward_matmul(BasicTape<T>& tape, BasicNode<T>& n) {
   const ConstMatrixMap<T> g = n.grad_map();
   if (a.needs_grad) {
     const auto da = tape.grad_target(n.inputs[0]);
-    detail::add_product_transposed(da.map, da.fresh, g, b.value_map(), n.staging);
+    detail::product_transposed(da.map, !da.fresh, g, b.value_map(), n.staging);
   }
   if (b.needs_grad) {
-    detail::add_transposed_product(tape.grad_to_add(n.inputs[1]), a.value_map(), g, n.scratch);
+    const auto db = tape.grad_target(n.inputs[1]);
+    detail::transposed_product(db.map, !db.fresh, a.value_map(), g, n.scratch);
   }
 }
 
@@ -74,11 +76,10 @@ BasicVar<T> linear(BasicVar<T> x, BasicVar<T> weight, BasicVar<T> bias, Activati
   BasicNode<T>& n = tape.mutable_node(y);
   n.option = static_cast<int>(activation);
   n.alpha = leaky_slope;
-  MatrixMap<T> out(n.value, n.rows, n.cols);
-  // Start from the bias so that the product accumulates onto it: no separate bias pass.
-  out.rowwise() = bias.value().row(0);
-  detail::add_product(out, x.value(), weight.value(), n.staging);
-  detail::activate_in_place(n.value, out.size(), activation, n.alpha);
+  // Bias and activation are applied as the product writes its output: one pass over it.
+  detail::product(MatrixMap<T>(n.value, n.rows, n.cols), x.value(), weight.value(),
+                  {.bias = bias.value().data(), .activation = activation, .slope = n.alpha},
+                  n.staging);
   return y;
 }
 
@@ -90,9 +91,7 @@ BasicVar<T> matmul(BasicVar<T> a, BasicVar<T> b) {
   BasicTape<T>& tape = a.tape();
   const BasicVar<T> y = tape.record(a.rows(), b.cols(), &backward_matmul<T>, {a, b});
   BasicNode<T>& n = tape.mutable_node(y);
-  MatrixMap<T> out(n.value, n.rows, n.cols);
-  out.setZero();
-  detail::add_product(out, a.value(), b.value(), n.staging);
+  detail::product(MatrixMap<T>(n.value, n.rows, n.cols), a.value(), b.value(), {}, n.staging);
   return y;
 }
 
