@@ -41,12 +41,12 @@ TEST_F(NnOpGradient, LinearWithEveryActivation) {
   }
 }
 
-// A batch and widths past one SIMD tile (8 doubles with AVX-512) and off its multiples, so that
-// the weight gradient's tiled transpose runs its full tiles and both remainders.
-TEST_F(NnOpGradient, LinearPastOneTransposeTile) {
+// A batch and widths past one GEMM tile (12 rows and 16 doubles with AVX-512) and off their
+// multiples, so that the three products run full tiles, row remainders and partial panels.
+TEST_F(NnOpGradient, LinearPastOneGemmTile) {
   ParameterD* x = input(19, 17);
-  ParameterD* w = input(17, 9);
-  ParameterD* b = input(1, 9);
+  ParameterD* w = input(17, 21);
+  ParameterD* b = input(1, 21);
   expect_gradients_match({x, w, b}, [](const std::vector<VarD>& v) {
     return linear(v[0], v[1], v[2], Activation::kTanh);
   });
