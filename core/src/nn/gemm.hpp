@@ -10,10 +10,10 @@
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <cstdint>
 
 #include "activation_kernels.hpp"
 #include "gemm_kernel.hpp"
+#include "gemm_pack.hpp"
 #include "mthrl/nn/activation.hpp"
 #include "mthrl/nn/matrix.hpp"
 
@@ -27,46 +27,6 @@ struct Epilogue {
   Activation activation = Activation::kIdentity;
   T slope = 0;  // of kLeakyRelu
 };
-
-// op(B) as a depth x n matrix: B itself (row-major, depth x n) or, when `transposed`, the
-// transpose of a row-major n x depth matrix.
-template <typename T>
-struct BOperand {
-  const T* data;
-  std::ptrdiff_t stride;
-  bool transposed;
-};
-
-// Packs op(B) into panels of depth x kTileCols values in `buffer`; returns the first panel,
-// aligned to a vector.
-template <typename T>
-const T* pack_panels(BOperand<T> b, int depth, int n, MatrixR<T>& buffer) {
-  constexpr int kCols = Simd<T>::kTileCols;
-  constexpr int kAlign = Simd<T>::kLanes;
-  const int panels = (n + kCols - 1) / kCols;
-  const Eigen::Index size = static_cast<Eigen::Index>(panels) * depth * kCols;
-  if (buffer.size() < size + kAlign) buffer.resize(1, size + kAlign);
-  T* base = buffer.data();
-  base += (kAlign - reinterpret_cast<std::uintptr_t>(base) / sizeof(T) % kAlign) % kAlign;
-  for (int p = 0; p < panels; ++p) {
-    T* panel = base + static_cast<Eigen::Index>(p) * depth * kCols;
-    const int j0 = p * kCols;
-    const int cols = std::min(kCols, n - j0);
-    if (cols < kCols) std::fill(panel, panel + static_cast<Eigen::Index>(depth) * kCols, T(0));
-    if (!b.transposed) {
-      for (int k = 0; k < depth; ++k) {
-        std::copy_n(b.data + k * b.stride + j0, cols, panel + k * kCols);
-      }
-    } else {
-      // Each row of the stored matrix becomes a column of the panel: contiguous reads.
-      for (int c = 0; c < cols; ++c) {
-        const T* row = b.data + (j0 + c) * b.stride;
-        for (int k = 0; k < depth; ++k) panel[k * kCols + c] = row[k];
-      }
-    }
-  }
-  return base;
-}
 
 // Writes one tile (`Rows` x `cols` at `c`) through the epilogue. ReLU and leaky ReLU are applied
 // in registers; the other activations run on the tile's rows right after they are stored, while
