@@ -46,14 +46,20 @@ inline mthrl::tracking::StraightRoadScene highway_scene(double speed = 25) {
   return scene;
 }
 
-// Lane change to the right at mid-range distance (option 2 of every plugin but continuous).
-inline mthrl::HighAction sample_action(const mthrl::Guidance& g, const mthrl::DrivingScene& scene) {
-  const mthrl::HighActionSpace space = g.action_space(scene);
-  const int option = space.options.size() > 1 ? 2 : 0;
-  mthrl::HighAction a{option, {}};
-  for (std::size_t i = 0; i < space.options[option].low.size(); ++i) {
-    a.params.push_back(0.5 * (space.options[option].low[i] + space.options[option].high[i]));
+// Lane change to the right at mid-range distance (option 2 of every plugin but continuous),
+// written over `out` (its storage reused, as a runner reuses its action).
+inline void pick_action(const mthrl::HighActionSpace& space, mthrl::HighAction& out) {
+  out.option = space.options.size() > 1 ? 2 : 0;
+  const mthrl::HighActionSpace::Option& bounds = space.options[out.option];
+  out.params.resize(bounds.low.size());
+  for (std::size_t i = 0; i < bounds.low.size(); ++i) {
+    out.params[i] = 0.5 * (bounds.low[i] + bounds.high[i]);
   }
+}
+
+inline mthrl::HighAction sample_action(const mthrl::Guidance& g, const mthrl::DrivingScene& scene) {
+  mthrl::HighAction a;
+  pick_action(g.action_space(scene), a);
   return a;
 }
 

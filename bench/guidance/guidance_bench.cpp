@@ -1,8 +1,9 @@
-// Cost of the guidance plugins per call. The runner pays update() + encode() per low-level step
-// and action_space() + build() once per high-level step (every 1..n_max = 10 low steps);
-// guidance_share_bench sets them against the acting control step in the highway env.
+// Cost of the guidance plugins per call, in the forms a runner calls (guidance.hpp): it pays
+// update_and_encode() per low-level step and action_space_into() + build_into() once per
+// high-level step (every 1..n_max = 10 low steps); guidance_share_bench sets them against the
+// acting control step in the highway env.
 //
-//   build/release/bench/guidance_bench --benchmark_min_time=0.3
+//   build/release/bench/guidance_bench --benchmark_min_time=1
 
 #include <benchmark/benchmark.h>
 
@@ -23,7 +24,11 @@ void BM_Build(benchmark::State& state, const std::string& name, const std::strin
   const auto g = make<mthrl::Guidance>(mthrl::PluginKind::kGuidance, name, yaml);
   const auto scene = highway_scene(speed);
   const mthrl::HighAction action = sample_action(*g, scene);
-  for (auto _ : state) benchmark::DoNotOptimize(g->build(action, scene));
+  mthrl::MotionGuidance m;
+  for (auto _ : state) {
+    g->build_into(action, scene, m);
+    benchmark::DoNotOptimize(m.points.data());
+  }
 }
 
 // The high-level action space at the current state, which the high level needs once per
@@ -31,11 +36,15 @@ void BM_Build(benchmark::State& state, const std::string& name, const std::strin
 void BM_ActionSpace(benchmark::State& state, const std::string& name, const std::string& yaml) {
   const auto g = make<mthrl::Guidance>(mthrl::PluginKind::kGuidance, name, yaml);
   const auto scene = highway_scene();
-  for (auto _ : state) benchmark::DoNotOptimize(g->action_space(scene));
+  mthrl::HighActionSpace space;
+  for (auto _ : state) {
+    g->action_space_into(scene, space);
+    benchmark::DoNotOptimize(space.options.data());
+  }
 }
 
 // One high-level segment: a fresh copy of the guidance, then 10 low-level steps of 0.1 s of
-// ego motion with update() + encode() each. One low-level step costs 1 / items_per_second (the
+// ego motion with update_and_encode() each. One low-level step costs 1 / items_per_second (the
 // copy included, as a runner pays it too).
 void BM_UpdateEncode(benchmark::State& state, const std::string& name) {
   const auto g = make<mthrl::Guidance>(mthrl::PluginKind::kGuidance, name, "{}");
@@ -51,8 +60,7 @@ void BM_UpdateEncode(benchmark::State& state, const std::string& name) {
       scene.ego_state().x += 2.5;
       scene.ego_state().y += 0.04;
       scene.set_time(0.1 * step);
-      g->update(m, scene);
-      g->encode(m, z);
+      g->update_and_encode(m, scene, z);
       benchmark::DoNotOptimize(z.data());
     }
   }

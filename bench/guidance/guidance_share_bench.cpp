@@ -7,13 +7,14 @@
 // A control step is what the runner pays when acting: the guidance's calls, the normalised
 // observation, the low-level actor ([256, 128], tanh) on z = (s, G_u) and env.step(). Per
 // high-level period of n_max = 10 steps the guidance pays action_space() and build() once,
-// update() on the 9 later steps and encode() on every step. Timing each call would cost about as
-// much as the calls (40 ns per clock read here), so each iteration runs the control steps of 32
-// periods from one env snapshot (Env::save_state) with the guidance, keeping every encoding it
-// wrote, and again copying those encodings into z instead of calling it. That run sees the same
-// z, so the actor picks the same actions and the env does the same work: the difference of the
-// two batches is what the guidance costs inside the loop, caches included. Both are clocked with
-// the thread's CPU time (other processes do not count), after an untimed run from the same
+// update() on the 9 later steps and encode() on every step, through the calls that write into
+// the runner's objects (action_space_into, build_into, update_and_encode). Timing each call would
+// cost about as much as the calls (40 ns per clock read here), so each iteration runs the control
+// steps of 32 periods from one env snapshot (Env::save_state) with the guidance, keeping every
+// encoding it wrote, and again copying those encodings into z instead of calling it. That run sees
+// the same z, so the actor picks the same actions and the env does the same work: the difference of
+// the two batches is what the guidance costs inside the loop, caches included. Both are clocked
+// with the thread's CPU time (other processes do not count), after an untimed run from the same
 // snapshot, in alternating order (see the loop).
 
 #include <benchmark/benchmark.h>
@@ -35,21 +36,31 @@
 namespace {
 
 using mthrl_bench::make;
-using mthrl_bench::sample_action;
 using mthrl_bench::thread_seconds;
 
 constexpr int kPeriod = 10;   // n_max low-level steps per high-level step
 constexpr int kPeriods = 32;  // periods per clocked batch
 
-// The guidance's calls at low-level step `step` of a period, on `scene`.
+// What a runner keeps across control steps and hands to the guidance to write into.
+struct GuidanceSlots {
+  mthrl::HighActionSpace space;
+  mthrl::HighAction action;
+  mthrl::MotionGuidance guidance;
+};
+
+// The guidance's calls at low-level step `step` of a period, on `scene`, the way the runner makes
+// them (guidance.hpp): the action space, the high-level action and the build into its slots at
+// the first step, then update() and encode() fused.
 void guidance_calls(const mthrl::Guidance& g, const mthrl::DrivingScene& scene, int step,
-                    mthrl::MotionGuidance& m, std::span<float> encoding) {
+                    GuidanceSlots& slots, std::span<float> encoding) {
   if (step == 0) {
-    m = g.build(sample_action(g, scene), scene);
+    g.action_space_into(scene, slots.space);
+    mthrl_bench::pick_action(slots.space, slots.action);
+    g.build_into(slots.action, scene, slots.guidance);
+    g.encode(slots.guidance, encoding);
   } else {
-    g.update(m, scene);
+    g.update_and_encode(slots.guidance, scene, encoding);
   }
-  g.encode(m, encoding);
 }
 
 // The control steps of kPeriods periods from the env's current state; an episode's end resets
@@ -100,7 +111,7 @@ class ControlLoop {
   mthrl::nn::Tape tape_;
   mthrl::nn::Matrix z_;
   std::vector<double> action_ = std::vector<double>(2, 0.0);
-  mthrl::MotionGuidance guidance_state_;
+  GuidanceSlots guidance_state_;
 };
 
 void BM_ActingShare(benchmark::State& state, const std::string& name, const std::string& yaml) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "bench_support.hpp"
@@ -17,10 +18,10 @@
 namespace {
 
 using mthrl_bench::make;
-using mthrl_bench::sample_action;
 
 // One TRAINING control step of MTHRL-H's low level, as the runner will pay it: the guidance
-// (built every 10 steps, else updated; encoded every step), the td3 learner with the authors'
+// (action space and build every 10 steps, else update; encoded every step; in the forms that
+// write into the runner's objects), the td3 learner with the authors'
 // prototype settings (actor/critic [256, 128], batch 128, a gradient step every 2 control
 // steps) acting, observing and updating, and env.step(). The time spent in guidance calls is
 // clocked inside the same loop; counter `guidance_share` is its fraction of the whole step.
@@ -44,6 +45,8 @@ void BM_ControlStepTraining(benchmark::State& state) {
               .seed = 3});
   std::vector<float> z(z_size), z_next(z_size);
   mthrl::PolicyOutput out;
+  mthrl::HighActionSpace space;
+  mthrl::HighAction action;
   mthrl::MotionGuidance m;
   std::uint64_t seed = 0;
   int step = 0;
@@ -51,12 +54,15 @@ void BM_ControlStepTraining(benchmark::State& state) {
   env->reset(seed);
   auto control_step = [&] {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::span<float> encoding(z.data() + s_size, g->encoding_size());
     if (step++ % 10 == 0) {
-      m = g->build(sample_action(*g, env->scene()), env->scene());
+      g->action_space_into(env->scene(), space);
+      mthrl_bench::pick_action(space, action);
+      g->build_into(action, env->scene(), m);
+      g->encode(m, encoding);
     } else {
-      g->update(m, env->scene());
+      g->update_and_encode(m, env->scene(), encoding);
     }
-    g->encode(m, {z.data() + s_size, g->encoding_size()});
     guidance_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     env->observe_normalised({z.data(), s_size});

@@ -27,6 +27,21 @@ UpdateStats Policy::update() { return {}; }
 void Policy::save_state(std::ostream&) const {}
 void Policy::load_state(std::istream&) {}
 Guidance::~Guidance() = default;
+HighActionSpace Guidance::action_space(const DrivingScene& scene) const {
+  HighActionSpace space;
+  action_space_into(scene, space);
+  return space;
+}
+MotionGuidance Guidance::build(const HighAction& action, const DrivingScene& scene) const {
+  MotionGuidance guidance;
+  build_into(action, scene, guidance);
+  return guidance;
+}
+void Guidance::update_and_encode(MotionGuidance& guidance, const DrivingScene& scene,
+                                 std::span<float> out) const {
+  update(guidance, scene);
+  encode(guidance, out);
+}
 Safety::~Safety() = default;
 
 }  // namespace mthrl

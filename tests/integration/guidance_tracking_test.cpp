@@ -88,7 +88,8 @@ TEST(GuidanceStanley, TracksALaneChangeOnTheKinematicBicycle) {
   scene.refresh_lanes();
   const FrenetOrigin start = ego_origin(scene, ego.lane);
   const Quintic path = solve_quintic(target_conditions(0.0, 90.0, 4.0));
-  MotionGuidance g = make_path_guidance(path, start, 2, ego.speed, SamplingOptions{});
+  MotionGuidance g;
+  fill_path_guidance(path, start, 2, ego.speed, SamplingOptions{}, g);
 
   driving::BicycleState body{ego.x, ego.y, ego.heading, ego.speed};
   double worst = 0;

@@ -13,6 +13,16 @@
 //     ... env.step(a_l) ...
 //     guidance.update(g, scene);                              // G_u; g.observed = Psi^-1(G_u)
 //
+// A loop that runs for long (the runner) keeps one HighActionSpace and one MotionGuidance and
+// uses the forms that write into them, which allocate nothing once their vectors have grown, and
+// fuses each later step's update() with its encode():
+//
+//   guidance.action_space_into(scene, space);
+//   guidance.build_into(action, scene, g);
+//   guidance.encode(g, z_tail);                               // the first low-level step
+//   for each later low-level step:
+//     guidance.update_and_encode(g, scene, z_tail);           // update(), then encode()
+//
 // Frames. Points are Frenet coordinates relative to the ego: x along the reference lane
 // (g.frame.lane, the ego's lane at build time), y lateral (positive towards higher lane ids, as
 // in scene.hpp), heading relative to the lane's direction. They are fixed in the world: update()
@@ -75,11 +85,17 @@ class MTHRL_API Guidance : public PluginObject {
  public:
   ~Guidance() override;
 
-  virtual HighActionSpace action_space(const DrivingScene& scene) const = 0;
-  // Psi: action -> guidance. Each plugin's README documents how it treats an action outside
+  // The action space at `scene`, written over `out` (whatever it held), reusing its storage.
+  virtual void action_space_into(const DrivingScene& scene, HighActionSpace& out) const = 0;
+  // Psi: action -> guidance, written over `out` (whatever it held), reusing its storage; `action`
+  // must not be a part of `out`. Each plugin's README documents how it treats an action outside
   // action_space(scene); a NaN or infinite parameter or an unknown option throws
-  // std::invalid_argument, and no returned path ever holds a NaN.
-  virtual MotionGuidance build(const HighAction& action, const DrivingScene& scene) const = 0;
+  // std::invalid_argument (`out` is then unspecified), and no built path ever holds a NaN.
+  virtual void build_into(const HighAction& action, const DrivingScene& scene,
+                          MotionGuidance& out) const = 0;
+  // action_space_into() and build_into() into fresh objects.
+  HighActionSpace action_space(const DrivingScene& scene) const;
+  MotionGuidance build(const HighAction& action, const DrivingScene& scene) const;
   // Psi^-1: the action that `guidance` represents from the ego's current position (for safety
   // correction and relabelling). `guidance` must be up to date (update()d to this scene).
   virtual HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const = 0;
@@ -89,6 +105,10 @@ class MTHRL_API Guidance : public PluginObject {
   // The low level's view of a guidance: a fixed-size vector with every entry in [-1, 1].
   virtual std::size_t encoding_size() const = 0;
   virtual void encode(const MotionGuidance& guidance, std::span<float> out) const = 0;
+  // update(guidance, scene), then encode(guidance, out), with the same results and checks; a
+  // plugin overrides it to do both in one pass. The default calls the two.
+  virtual void update_and_encode(MotionGuidance& guidance, const DrivingScene& scene,
+                                 std::span<float> out) const;
 };
 
 }  // namespace mthrl

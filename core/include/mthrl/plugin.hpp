@@ -32,8 +32,9 @@
 namespace mthrl {
 
 // Bumped whenever anything a plugin sees changes layout or meaning. 2: Env gained
-// save_state/load_state (new virtual functions change its vtable).
-inline constexpr std::uint32_t kAbiVersion = 2;
+// save_state/load_state (new virtual functions change its vtable). 3: Guidance builds into the
+// caller's objects (action_space_into, build_into) and gained update_and_encode.
+inline constexpr std::uint32_t kAbiVersion = 3;
 inline constexpr std::uint32_t kHandshakeMagic = 0x4d54484c;  // "MTHL"
 
 enum class PluginKind : std::uint32_t { kEnv = 0, kPolicy = 1, kGuidance = 2, kSafety = 3 };

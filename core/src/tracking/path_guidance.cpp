@@ -26,30 +26,28 @@ PathPoint point_at(const Quintic& path, double inverse_length, double x) {
 
 }  // namespace
 
-std::vector<PathPoint> sample_path(const Quintic& path, double speed,
-                                   const SamplingOptions& options) {
+void sample_path(const Quintic& path, double speed, const SamplingOptions& options,
+                 std::vector<PathPoint>& out) {
   const double spacing_speed = std::max(options.min_speed, std::abs(speed));
   const double inverse_length = 1.0 / path.length;
-  std::vector<PathPoint> points(options.points);
+  out.resize(static_cast<std::size_t>(options.points));
+  PathPoint* points = out.data();
   for (int j = 0; j < options.points; ++j) {
     const double t = j * options.period;
     points[j] = point_at(path, inverse_length, t * spacing_speed);
     points[j].speed = spacing_speed;
     points[j].time = t;
   }
-  return points;
 }
 
-MotionGuidance make_path_guidance(const Quintic& path, const FrenetOrigin& frame, int target_lane,
-                                  double speed, const SamplingOptions& options) {
-  MotionGuidance g;
-  g.frame = frame;
-  g.target_lane = target_lane;
-  g.points = sample_path(path, speed, options);
-  g.target = point_at(path, 1.0 / path.length, path.length);
-  g.target.speed = g.points.front().speed;
-  g.target.time = path.length / g.target.speed;
-  return g;
+void fill_path_guidance(const Quintic& path, const FrenetOrigin& frame, int target_lane,
+                        double speed, const SamplingOptions& options, MotionGuidance& out) {
+  out.frame = frame;
+  out.target_lane = target_lane;
+  sample_path(path, speed, options, out.points);
+  out.target = point_at(path, 1.0 / path.length, path.length);
+  out.target.speed = out.points.front().speed;
+  out.target.time = path.length / out.target.speed;
 }
 
 }  // namespace mthrl::tracking

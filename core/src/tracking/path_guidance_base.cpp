@@ -16,6 +16,13 @@ void PathGuidanceBase::update(MotionGuidance& guidance, const DrivingScene& scen
   inverse_into(guidance, scene, guidance.observed);
 }
 
+void PathGuidanceBase::update_and_encode(MotionGuidance& guidance, const DrivingScene& scene,
+                                         std::span<float> out) const {
+  encoder_.reexpress_and_encode_points(guidance, ego_origin(scene, guidance.frame.lane), out);
+  inverse_into(guidance, scene, guidance.observed);
+  encoder_.encode_head(guidance, out);
+}
+
 HighAction PathGuidanceBase::inverse(const MotionGuidance& guidance,
                                      const DrivingScene& scene) const {
   HighAction action;

@@ -47,14 +47,18 @@ TargetBounds target_bounds(const DrivingScene& scene, const FrenetOrigin& origin
 ContinuousGuidance::ContinuousGuidance(const Options& options)
     : PathGuidanceBase(1, options.sampling, options.encoding), options_(options) {}
 
-HighActionSpace ContinuousGuidance::action_space(const DrivingScene& scene) const {
+void ContinuousGuidance::action_space_into(const DrivingScene& scene, HighActionSpace& out) const {
   const FrenetOrigin origin = tracking::ego_origin(scene, scene.ego().lane);
   const TargetBounds b = target_bounds(scene, origin, options_.bounds);
-  return {{{"target", {b.x.low, b.y_low}, {b.x.high, b.y_high}}}};
+  out.options.resize(1);
+  HighActionSpace::Option& option = out.options[0];
+  option.name = "target";
+  option.low.assign({b.x.low, b.y_low});
+  option.high.assign({b.x.high, b.y_high});
 }
 
-MotionGuidance ContinuousGuidance::build(const HighAction& action,
-                                         const DrivingScene& scene) const {
+void ContinuousGuidance::build_into(const HighAction& action, const DrivingScene& scene,
+                                    MotionGuidance& out) const {
   tracking::check_action_shape(action, 1, 2);
   const VehicleState& ego = scene.ego();
   const FrenetOrigin origin = tracking::ego_origin(scene, ego.lane);
@@ -64,11 +68,11 @@ MotionGuidance ContinuousGuidance::build(const HighAction& action,
   const tracking::Quintic path = tracking::solve_quintic(
       tracking::target_conditions(tracking::ego_heading_in_lane(scene, ego.lane), x, y));
 
-  MotionGuidance g = tracking::make_path_guidance(path, origin, nearest_lane(scene, origin, x, y),
-                                                  ego.speed, options_.sampling);
-  g.action = {0, {x, y}};
-  g.observed = g.action;
-  return g;
+  tracking::fill_path_guidance(path, origin, nearest_lane(scene, origin, x, y), ego.speed,
+                               options_.sampling, out);
+  out.action.option = 0;
+  out.action.params.assign({x, y});
+  out.observed = out.action;
 }
 
 void ContinuousGuidance::inverse_into(const MotionGuidance& guidance, const DrivingScene&,

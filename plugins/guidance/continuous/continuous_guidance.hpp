@@ -21,10 +21,11 @@ class ContinuousGuidance final : public tracking::PathGuidanceBase {
 
   // One option, "target": x_g in distance_bounds(lane width, v); y_g between the centres of the
   // lanes left and right of the ego's (its own lane's centre at a road edge).
-  HighActionSpace action_space(const DrivingScene& scene) const override;
+  void action_space_into(const DrivingScene& scene, HighActionSpace& out) const override;
   // Clamps (x_g, y_g) into the bounds; throws std::invalid_argument for NaN/inf parameters.
   // The target lane is the lane whose centre is nearest the target point.
-  MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
+  void build_into(const HighAction& action, const DrivingScene& scene,
+                  MotionGuidance& out) const override;
 
  private:
   // inverse(): (0, (max(0, target.x), target.y)) in the current frame.

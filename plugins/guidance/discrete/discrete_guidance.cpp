@@ -25,6 +25,13 @@ DiscreteGuidance::DiscreteGuidance(const Options& options)
   if (!std::is_sorted(options_.target_speeds.begin(), options_.target_speeds.end())) {
     throw std::invalid_argument("discrete: target_speeds must be ascending");
   }
+  for (int lateral = 0; lateral < tracking::kLaneOptionCount; ++lateral) {
+    for (int speed = 0; speed < speed_count(); ++speed) {
+      std::string name = tracking::lane_option_name(lateral);
+      if (options_.speed_options) name += std::string("/") + kSpeedNames[speed];
+      names_.push_back(name);
+    }
+  }
 }
 
 int DiscreteGuidance::nearest_level(double speed) const {
@@ -36,19 +43,17 @@ int DiscreteGuidance::nearest_level(double speed) const {
   return best;
 }
 
-HighActionSpace DiscreteGuidance::action_space(const DrivingScene&) const {
-  HighActionSpace space;
-  for (int lateral = 0; lateral < tracking::kLaneOptionCount; ++lateral) {
-    for (int speed = 0; speed < speed_count(); ++speed) {
-      std::string name = tracking::lane_option_name(lateral);
-      if (options_.speed_options) name += std::string("/") + kSpeedNames[speed];
-      space.options.push_back({name, {}, {}});
-    }
+void DiscreteGuidance::action_space_into(const DrivingScene&, HighActionSpace& out) const {
+  out.options.resize(names_.size());
+  for (std::size_t k = 0; k < names_.size(); ++k) {
+    out.options[k].name = names_[k];
+    out.options[k].low.clear();
+    out.options[k].high.clear();
   }
-  return space;
 }
 
-MotionGuidance DiscreteGuidance::build(const HighAction& action, const DrivingScene& scene) const {
+void DiscreteGuidance::build_into(const HighAction& action, const DrivingScene& scene,
+                                  MotionGuidance& out) const {
   tracking::check_action_shape(action, tracking::kLaneOptionCount * speed_count(), 0);
   const VehicleState& ego = scene.ego();
   const int lateral = action.option / speed_count();
@@ -66,13 +71,12 @@ MotionGuidance DiscreteGuidance::build(const HighAction& action, const DrivingSc
       tracking::target_conditions(tracking::ego_heading_in_lane(scene, ego.lane), distance,
                                   tracking::lane_centre_offset(scene, origin, lane)));
 
-  MotionGuidance g = tracking::make_path_guidance(path, origin, lane, ego.speed, options_.sampling);
+  tracking::fill_path_guidance(path, origin, lane, ego.speed, options_.sampling, out);
   const double target_speed = options_.target_speeds[level];
-  g.target.speed = target_speed;
-  for (PathPoint& p : g.points) p.speed = target_speed;
-  inverse_into(g, scene, g.action);
-  g.observed = g.action;
-  return g;
+  out.target.speed = target_speed;
+  for (PathPoint& p : out.points) p.speed = target_speed;
+  inverse_into(out, scene, out.action);
+  out.observed = out.action;
 }
 
 void DiscreteGuidance::inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,

@@ -8,6 +8,7 @@
 // else S = 1 (speed always keep). The "keep" level is the one nearest the ego's speed; slower
 // and faster are the levels below and above it, clamped at the ends of the ladder.
 
+#include <string>
 #include <vector>
 
 #include "mthrl/plugin.hpp"
@@ -29,11 +30,12 @@ class DiscreteGuidance final : public tracking::PathGuidanceBase {
   explicit DiscreteGuidance(const Options& options);
 
   // 3 or 9 options without parameters.
-  HighActionSpace action_space(const DrivingScene& scene) const override;
+  void action_space_into(const DrivingScene& scene, HighActionSpace& out) const override;
   // A lane beyond the road edge means keep, a level beyond the ladder's end means keep (both
   // recorded in guidance.action); an unknown option or any parameter throws
   // std::invalid_argument. Every point's speed is the target speed.
-  MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
+  void build_into(const HighAction& action, const DrivingScene& scene,
+                  MotionGuidance& out) const override;
 
  private:
   // inverse(): the lateral option from the ego's lane to the target lane; the speed option from
@@ -43,6 +45,7 @@ class DiscreteGuidance final : public tracking::PathGuidanceBase {
   int speed_count() const { return options_.speed_options ? 3 : 1; }
   int nearest_level(double speed) const;
   Options options_;
+  std::vector<std::string> names_;  // of the options, in order
 };
 
 // The plugin's descriptor (discrete.cpp).

@@ -34,19 +34,21 @@ HybridQuinticGuidance::HybridQuinticGuidance(const Options& options)
     : PathGuidanceBase(tracking::kLaneOptionCount, options.sampling, options.encoding),
       options_(options) {}
 
-HighActionSpace HybridQuinticGuidance::action_space(const DrivingScene& scene) const {
+void HybridQuinticGuidance::action_space_into(const DrivingScene& scene,
+                                              HighActionSpace& out) const {
   const FrenetOrigin origin = tracking::ego_origin(scene, scene.ego().lane);
-  HighActionSpace space;
-  space.options.reserve(tracking::kLaneOptionCount);
+  out.options.resize(tracking::kLaneOptionCount);
   for (int o = 0; o < tracking::kLaneOptionCount; ++o) {
     const tracking::DistanceInterval d = option_target(scene, origin, o, options_.bounds).distance;
-    space.options.push_back({tracking::lane_option_name(o), {d.low}, {d.high}});
+    HighActionSpace::Option& option = out.options[o];
+    option.name = tracking::lane_option_name(o);
+    option.low.assign(1, d.low);
+    option.high.assign(1, d.high);
   }
-  return space;
 }
 
-MotionGuidance HybridQuinticGuidance::build(const HighAction& action,
-                                            const DrivingScene& scene) const {
+void HybridQuinticGuidance::build_into(const HighAction& action, const DrivingScene& scene,
+                                       MotionGuidance& out) const {
   // Only the chosen option's bounds are needed: action_space() would compute all three.
   tracking::check_action_shape(action, tracking::kLaneOptionCount, 1);
   const VehicleState& ego = scene.ego();
@@ -58,11 +60,10 @@ MotionGuidance HybridQuinticGuidance::build(const HighAction& action,
       tracking::ego_heading_in_lane(scene, ego.lane), distance, target.offset);
   const BvpResult bvp = solve_quintic_bvp(conditions, options_.bvp);
 
-  MotionGuidance g =
-      tracking::make_path_guidance(bvp.path, origin, target.lane, ego.speed, options_.sampling);
-  g.action = {tracking::lane_option(ego.lane, target.lane), {bvp.path.length}};
-  g.observed = g.action;
-  return g;
+  tracking::fill_path_guidance(bvp.path, origin, target.lane, ego.speed, options_.sampling, out);
+  out.action.option = tracking::lane_option(ego.lane, target.lane);
+  out.action.params.assign(1, bvp.path.length);
+  out.observed = out.action;
 }
 
 void HybridQuinticGuidance::inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,

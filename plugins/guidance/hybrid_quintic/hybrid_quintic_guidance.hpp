@@ -23,10 +23,11 @@ class HybridQuinticGuidance final : public tracking::PathGuidanceBase {
   explicit HybridQuinticGuidance(const Options& options);
 
   // Per option, a_h in distance_bounds(r_c, v) for that option's target lane.
-  HighActionSpace action_space(const DrivingScene& scene) const override;
+  void action_space_into(const DrivingScene& scene, HighActionSpace& out) const override;
   // Clamps a_h into the bounds and an option beyond the road edge to "keep" (recorded in
   // guidance.action); throws std::invalid_argument for NaN/inf a_h or an unknown option.
-  MotionGuidance build(const HighAction& action, const DrivingScene& scene) const override;
+  void build_into(const HighAction& action, const DrivingScene& scene,
+                  MotionGuidance& out) const override;
 
  private:
   // inverse(): (lane option from the ego's lane to the target lane, max(0, target.x)).

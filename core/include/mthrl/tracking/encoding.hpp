@@ -39,7 +39,22 @@ class MTHRL_API GuidanceEncoder {
   // encode_guidance(guidance, option_count, points, options, out), with the same checks.
   void operator()(const MotionGuidance& guidance, std::span<float> out) const;
 
+  // The two halves of update() + operator(), for an update that relabels between them (see
+  // PathGuidanceBase::update_and_encode). reexpress_and_encode_points() is reexpress(guidance,
+  // now) that writes the point entries of `out` while it moves the points, so each point is
+  // read once; it throws as reexpress() does, or when out.size() != size(). encode_head() then
+  // writes the one-hot and target entries, with operator()'s checks of the guidance.
+  void reexpress_and_encode_points(MotionGuidance& guidance, const FrenetOrigin& now,
+                                   std::span<float> out) const;
+  void encode_head(const MotionGuidance& guidance, std::span<float> out) const;
+
  private:
+  void check_size(std::span<float> out) const;
+  // Entries 3k..3k+2 of `o` (the point part of the output) for point k.
+  void encode_point(const PathPoint& p, float* o) const;
+  // Repeats point kept - 1 into the free slots kept..points-1.
+  void repeat_last(std::size_t kept, float* o) const;
+
   int option_count_;
   int points_;
   double inverse_x_, inverse_y_, inverse_heading_, inverse_speed_;

@@ -26,15 +26,17 @@ inline constexpr double kMaxStartHeading = 1.0471975511965976;  // pi/3
 MTHRL_API QuinticConditions target_conditions(double heading, double distance, double lateral);
 
 // Points x_j = j * period * v_s, j = 0..points-1, v_s = max(min_speed, speed), each with
-// heading atan(y') (fast_atan.hpp), speed v_s and time j * period. Beyond path.length the path goes
-// on straight from its end state (along the target lane when the end slope is 0).
-MTHRL_API std::vector<PathPoint> sample_path(const Quintic& path, double speed,
-                                             const SamplingOptions& options);
+// heading atan(y') (fast_atan.hpp), speed v_s and time j * period, written over `out` (resized to
+// `points`, so its storage is reused). Beyond path.length the path goes on straight from its end
+// state (along the target lane when the end slope is 0).
+MTHRL_API void sample_path(const Quintic& path, double speed, const SamplingOptions& options,
+                           std::vector<PathPoint>& out);
 
-// A guidance along `path` in `frame`: sampled points, the target point at x = path.length, and
-// the target lane. The caller fills `action` and `observed`.
-MTHRL_API MotionGuidance make_path_guidance(const Quintic& path, const FrenetOrigin& frame,
-                                            int target_lane, double speed,
-                                            const SamplingOptions& options);
+// Makes `out` a guidance along `path` in `frame`: sampled points (sample_path() into out.points),
+// the target point at x = path.length, and the target lane. The caller fills `action` and
+// `observed`.
+MTHRL_API void fill_path_guidance(const Quintic& path, const FrenetOrigin& frame, int target_lane,
+                                  double speed, const SamplingOptions& options,
+                                  MotionGuidance& out);
 
 }  // namespace mthrl::tracking

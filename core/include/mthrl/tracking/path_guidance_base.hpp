@@ -1,6 +1,7 @@
 #pragma once
 // The part every path-point guidance plugin shares: the incremental update (Eq. 5) and the
-// encoding. A plugin derives from it and writes action_space(), build() and inverse_into().
+// encoding. A plugin derives from it and writes action_space_into(), build_into() and
+// inverse_into().
 
 #include "mthrl/export.hpp"
 #include "mthrl/guidance.hpp"
@@ -20,6 +21,10 @@ class MTHRL_API PathGuidanceBase : public Guidance {
   HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const final;
   std::size_t encoding_size() const override;
   void encode(const MotionGuidance& guidance, std::span<float> out) const override;
+  // update() and encode() with one pass over the points (GuidanceEncoder::
+  // reexpress_and_encode_points), relabelling before the one-hot is written.
+  void update_and_encode(MotionGuidance& guidance, const DrivingScene& scene,
+                         std::span<float> out) const override;
 
  protected:
   PathGuidanceBase(int option_count, const SamplingOptions& sampling,
