@@ -1,6 +1,7 @@
 // The layer products' GEMM (core/src/nn/gemm.hpp) and its narrow special cases (products.hpp)
 // against a naive double-precision reference, in float and double, over sizes that run every
-// remainder path: full and partial row tiles (8, 4, 2, 1 rows), partial column panels, depth 0.
+// path: row tiles of every height, full and partial column panels, full and partial register
+// transposes of the packing, depth 0.
 //
 // Tolerance: a dot product of depth k in precision eps is within about k eps sum|a b| of the
 // exact value; the test allows 2 (k + 2) eps times sum|a b| + |bias| + |C before| (+1 for the
@@ -118,8 +119,8 @@ class NnGemm : public ::testing::Test {
 using Scalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(NnGemm, Scalars);
 
-// Rows 0..25 run every remainder of a 12- or 6-row tile at least twice; the columns run one and
-// several panels of 8, 16 or 32 values, full and partial.
+// Rows 0..25 run tiles of every height up to 12 rows (6 with 16 vector registers) and splits into
+// several tiles; the columns run one and several panels of 8, 16 or 32 values, full and partial.
 const std::vector<int> kRows = [] {
   std::vector<int> rows;
   for (int m = 0; m <= 25; ++m) rows.push_back(m);

@@ -42,7 +42,7 @@ TEST_F(NnOpGradient, LinearWithEveryActivation) {
 }
 
 // A batch and widths past one GEMM tile (12 rows and 16 doubles with AVX-512) and off their
-// multiples, so that the three products run full tiles, row remainders and partial panels.
+// multiples, so that the three products run several row tiles and partial panels.
 TEST_F(NnOpGradient, LinearPastOneGemmTile) {
   ParameterD* x = input(19, 17);
   ParameterD* w = input(17, 21);

@@ -87,21 +87,17 @@ inline void run_tile(int depth, const T* a, std::ptrdiff_t lda, const T* panel, 
   store_tile<T, Rows>(acc, c, ldc, cols, bias, e);
 }
 
-// The rows left after the full tiles (fewer than kTileRows <= 15): at most one tile each of 8,
-// 4, 2 and 1 rows.
-template <typename T, ALayout layout, int Rows = 8>
-inline void run_remainder(int rows, int depth, const T* a, std::ptrdiff_t lda, const T* panel, T* c,
-                          std::ptrdiff_t ldc, int cols, const T* bias, const Epilogue<T>& e) {
-  static_assert(Simd<T>::kTileRows < 16);
-  if (Rows < Simd<T>::kTileRows && rows >= Rows) {
-    run_tile<T, Rows, layout>(depth, a, lda, panel, c, ldc, cols, bias, e);
-    rows -= Rows;
-    a += layout == ALayout::kRows ? Rows * lda : Rows;
-    c += Rows * ldc;
-  }
+// A tile of `rows` rows (1 <= rows <= kTileRows), dispatched to its instantiation.
+template <typename T, ALayout layout, int Rows = Simd<T>::kTileRows>
+inline void run_rows(int rows, int depth, const T* a, std::ptrdiff_t lda, const T* panel, T* c,
+                     std::ptrdiff_t ldc, int cols, const T* bias, const Epilogue<T>& e) {
   if constexpr (Rows > 1) {
-    run_remainder<T, layout, Rows / 2>(rows, depth, a, lda, panel, c, ldc, cols, bias, e);
+    if (rows < Rows) {
+      run_rows<T, layout, Rows - 1>(rows, depth, a, lda, panel, c, ldc, cols, bias, e);
+      return;
+    }
   }
+  run_tile<T, Rows, layout>(depth, a, lda, panel, c, ldc, cols, bias, e);
 }
 
 // C (m x n, row stride ldc) op= op(A) op(B) with a depth of `depth`. `a` points at A; with
@@ -112,18 +108,21 @@ void multiply(int m, int n, int depth, const T* a, std::ptrdiff_t lda, BOperand<
               std::ptrdiff_t ldc, const Epilogue<T>& e, MatrixR<T>& pack) {
   constexpr int kCols = Simd<T>::kTileCols;
   constexpr int kRows = Simd<T>::kTileRows;
-  const std::ptrdiff_t a_tile_step = layout == ALayout::kRows ? kRows * lda : kRows;
+  // The fewest tiles, with rows spread evenly over them: a tile of a few rows has too few
+  // independent accumulators to hide the multiply-add latency (64 rows run as 11+11+11+11+10+10,
+  // not 12+12+12+12+12+4).
+  const int tiles = (m + kRows - 1) / kRows;
   const T* panels = pack_panels(b, depth, n, pack);
   for (int j = 0; j < n; j += kCols) {
     const T* panel = panels + static_cast<std::ptrdiff_t>(j / kCols) * depth * kCols;
     const int cols = std::min(kCols, n - j);
     const T* bias = e.bias == nullptr ? nullptr : e.bias + j;
-    const T* a_tile = a;
-    int i = 0;
-    for (; i + kRows <= m; i += kRows, a_tile += a_tile_step) {
-      run_tile<T, kRows, layout>(depth, a_tile, lda, panel, c + i * ldc + j, ldc, cols, bias, e);
+    for (int t = 0, i = 0; t < tiles; ++t) {
+      const int rows = m / tiles + (t < m % tiles ? 1 : 0);
+      const T* a_tile = layout == ALayout::kRows ? a + i * lda : a + i;
+      run_rows<T, layout>(rows, depth, a_tile, lda, panel, c + i * ldc + j, ldc, cols, bias, e);
+      i += rows;
     }
-    run_remainder<T, layout>(m - i, depth, a_tile, lda, panel, c + i * ldc + j, ldc, cols, bias, e);
   }
 }
 
