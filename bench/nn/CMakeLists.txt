@@ -13,3 +13,8 @@ if(MTHRL_WITH_LIBTORCH)
   target_link_libraries(nn_train_step_bench PRIVATE ${TORCH_LIBRARIES})
   target_compile_definitions(nn_train_step_bench PRIVATE MTHRL_WITH_LIBTORCH)
 endif()
+
+# Acting: the forward pass on one observation, against the same net written in Eigen.
+mthrl_add_bench(nn_act_bench SOURCES act_bench.cpp)
+target_compile_options(nn_act_bench PRIVATE -Wno-maybe-uninitialized)
+target_compile_definitions(nn_act_bench PRIVATE EIGEN_DONT_PARALLELIZE)

@@ -186,44 +186,48 @@ TYPED_TEST(NnGemm, ProductsNarrowAndWide) {
   using ConstMap = ConstMatrixMap<T>;
   const double tolerance = 64 * std::numeric_limits<T>::epsilon();
   MatrixR<T> staging;
-  for (const int narrow : {0, 1, 2, 4, 5, 9}) {
-    SCOPED_TRACE(::testing::Message() << "narrow side " << narrow);
-    for (const bool accumulate : {false, true}) {
-      const MatrixR<T> x = random_matrix<T>(7, 6, this->rng_);
-      const MatrixR<T> w = random_matrix<T>(6, narrow, this->rng_);
-      const MatrixR<T> bias = random_matrix<T>(1, narrow, this->rng_);
-      const MatrixR<T> start = random_matrix<T>(7, narrow, this->rng_);
-      MatrixR<T> y = start;
-      detail::product<T>(
-          Map(y.data(), 7, narrow), ConstMap(x.data(), 7, 6), ConstMap(w.data(), 6, narrow),
-          {.accumulate = accumulate, .bias = bias.data(), .activation = Activation::kTanh},
-          staging);
-      MatrixR<T> expected = x * w;
-      expected.rowwise() += bias.row(0);
-      if (accumulate) expected += start;
-      expected = expected.array().tanh().matrix();
-      EXPECT_TRUE(y.isApprox(expected, tolerance) || (y - expected).norm() < tolerance)
-          << "product\n"
-          << y << "\nexpected\n"
-          << expected;
+  // One row is the acting case, which has its own path.
+  for (const int rows : {1, 7}) {
+    for (const int narrow : {0, 1, 2, 4, 5, 9}) {
+      SCOPED_TRACE(::testing::Message() << "narrow side " << narrow << ", rows " << rows);
+      for (const bool accumulate : {false, true}) {
+        const MatrixR<T> x = random_matrix<T>(rows, 6, this->rng_);
+        const MatrixR<T> w = random_matrix<T>(6, narrow, this->rng_);
+        const MatrixR<T> bias = random_matrix<T>(1, narrow, this->rng_);
+        const MatrixR<T> start = random_matrix<T>(rows, narrow, this->rng_);
+        MatrixR<T> y = start;
+        detail::product<T>(
+            Map(y.data(), rows, narrow), ConstMap(x.data(), rows, 6), ConstMap(w.data(), 6, narrow),
+            {.accumulate = accumulate, .bias = bias.data(), .activation = Activation::kTanh},
+            staging);
+        MatrixR<T> expected = x * w;
+        expected.rowwise() += bias.row(0);
+        if (accumulate) expected += start;
+        expected = expected.array().tanh().matrix();
+        EXPECT_TRUE(y.isApprox(expected, tolerance) || (y - expected).norm() < tolerance)
+            << "product\n"
+            << y << "\nexpected\n"
+            << expected;
 
-      // x^T dz: 6 x narrow from 7 x 6 and 7 x narrow.
-      const MatrixR<T> dz = random_matrix<T>(7, narrow, this->rng_);
-      MatrixR<T> dw = random_matrix<T>(6, narrow, this->rng_);
-      const MatrixR<T> dw_expected =
-          (accumulate ? dw : MatrixR<T>::Zero(6, narrow)) + x.transpose() * dz;
-      detail::transposed_product<T>(Map(dw.data(), 6, narrow), accumulate, ConstMap(x.data(), 7, 6),
-                                    ConstMap(dz.data(), 7, narrow), staging);
-      EXPECT_LT((dw - dw_expected).norm(), tolerance * (1 + dw_expected.norm())) << "x^T dz";
+        // x^T dz: 6 x narrow from rows x 6 and rows x narrow.
+        const MatrixR<T> dz = random_matrix<T>(rows, narrow, this->rng_);
+        MatrixR<T> dw = random_matrix<T>(6, narrow, this->rng_);
+        const MatrixR<T> dw_expected =
+            (accumulate ? dw : MatrixR<T>::Zero(6, narrow)) + x.transpose() * dz;
+        detail::transposed_product<T>(Map(dw.data(), 6, narrow), accumulate,
+                                      ConstMap(x.data(), rows, 6),
+                                      ConstMap(dz.data(), rows, narrow), staging);
+        EXPECT_LT((dw - dw_expected).norm(), tolerance * (1 + dw_expected.norm())) << "x^T dz";
 
-      // dz w^T: 7 x 6 from 7 x narrow and 6 x narrow.
-      MatrixR<T> dx = random_matrix<T>(7, 6, this->rng_);
-      const MatrixR<T> dx_expected =
-          (accumulate ? dx : MatrixR<T>::Zero(7, 6)) + dz * w.transpose();
-      detail::product_transposed<T>(Map(dx.data(), 7, 6), accumulate,
-                                    ConstMap(dz.data(), 7, narrow), ConstMap(w.data(), 6, narrow),
-                                    staging);
-      EXPECT_LT((dx - dx_expected).norm(), tolerance * (1 + dx_expected.norm())) << "dz w^T";
+        // dz w^T: rows x 6 from rows x narrow and 6 x narrow.
+        MatrixR<T> dx = random_matrix<T>(rows, 6, this->rng_);
+        const MatrixR<T> dx_expected =
+            (accumulate ? dx : MatrixR<T>::Zero(rows, 6)) + dz * w.transpose();
+        detail::product_transposed<T>(Map(dx.data(), rows, 6), accumulate,
+                                      ConstMap(dz.data(), rows, narrow),
+                                      ConstMap(w.data(), 6, narrow), staging);
+        EXPECT_LT((dx - dx_expected).norm(), tolerance * (1 + dx_expected.norm())) << "dz w^T";
+      }
     }
   }
 }

@@ -17,6 +17,19 @@ inline constexpr Eigen::Index kNarrowColumns = 4;
 template <typename T>
 void product(MatrixMap<T> out, ConstMatrixMap<T> a, ConstMatrixMap<T> b, const gemm::Epilogue<T>& e,
              MatrixR<T>& staging) {
+  if (a.rows() == 1 && b.cols() > kNarrowColumns) {
+    // One row (acting on one observation): the GEMM would copy all of b into panels for a single
+    // pass over it; Eigen's matrix-vector product reads b in place (2.2 instead of 5.1 us for a
+    // [69, 256, 128, 2] actor).
+    if (e.accumulate) {
+      out.noalias() += a * b;
+    } else {
+      out.noalias() = a * b;
+    }
+    if (e.bias != nullptr) out.row(0) += ConstMatrixMap<T>(e.bias, 1, b.cols());
+    activate_in_place(out.data(), b.cols(), e.activation, e.slope);
+    return;
+  }
   if (b.cols() > kNarrowColumns) {
     gemm::multiply<T, gemm::ALayout::kRows>(
         static_cast<int>(a.rows()), static_cast<int>(b.cols()), static_cast<int>(a.cols()),
