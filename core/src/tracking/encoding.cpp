@@ -7,10 +7,6 @@
 
 namespace mthrl::tracking {
 
-std::size_t encoded_size(int option_count, int points) {
-  return static_cast<std::size_t>(option_count + 3 + 3 * points);
-}
-
 namespace {
 
 // value * inverse_scale clipped to [-1, 1]. Reciprocals keep divisions out of the loop; clipping

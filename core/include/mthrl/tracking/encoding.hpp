@@ -23,7 +23,9 @@ struct EncodingOptions {
   double speed_scale = 40.0;                  // [m/s]: highway-env's MAX_SPEED
 };
 
-MTHRL_API std::size_t encoded_size(int option_count, int points);
+inline std::size_t encoded_size(int option_count, int points) {
+  return static_cast<std::size_t>(option_count + 3 + 3 * points);
+}
 
 // Throws std::invalid_argument when out.size() != encoded_size(option_count, points), the
 // guidance has no point, or its observed option is not in [0, option_count).
