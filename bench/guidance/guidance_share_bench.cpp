@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "bench_support.hpp"
+#include "floor_guidance.hpp"
 #include "mthrl/env.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/nn/mlp.hpp"
@@ -122,7 +123,9 @@ void BM_ActingShare(benchmark::State& state, const std::string& name, const std:
     state.SkipWithError((std::string("highway env unavailable: ") + e.what()).c_str());
     return;
   }
-  const auto g = make<mthrl::Guidance>(mthrl::PluginKind::kGuidance, name, yaml);
+  const std::shared_ptr<mthrl::Guidance> g =
+      name == "floor" ? std::make_shared<mthrl_bench::FloorGuidance>()
+                      : make<mthrl::Guidance>(mthrl::PluginKind::kGuidance, name, yaml);
   const std::size_t s_size = env->spec().observation_size;
   const auto z_size = static_cast<int>(s_size + g->encoding_size());
   std::mt19937_64 rng(1);
@@ -182,6 +185,8 @@ void BM_ActingShare(benchmark::State& state, const std::string& name, const std:
 BENCHMARK_CAPTURE(BM_ActingShare, hybrid_quintic, "hybrid_quintic", "{}");
 BENCHMARK_CAPTURE(BM_ActingShare, discrete, "discrete", "{speed_options: true}");
 BENCHMARK_CAPTURE(BM_ActingShare, continuous, "continuous", "{}");
+// The lower bound of any guidance of 21 points (floor_guidance.hpp).
+BENCHMARK_CAPTURE(BM_ActingShare, floor, "floor", "");
 
 }  // namespace
 
