@@ -24,12 +24,7 @@ struct Options {
   bool double_q = true;
   Loss loss = Loss::kHuber;
   double huber_delta = 1;
-  rl::ReplayOptions replay = {
-      .gamma = 0.95,
-      .batch_size = 128,
-      .buffer_size = 40'000,
-      .train = {.start = 500, .every = 1, .gradient_steps = 1},
-      .target = {.mode = rl::TargetMode::kPolyak, .tau = 0.005, .period = 1000}};
+  rl::ReplayOptions replay = rl::kHighLevelReplay;
   rl::Schedule epsilon = rl::Schedule::linear(1.0, 0.05, 10'000);
 };
 

@@ -28,12 +28,7 @@ struct Options {
   BoundMode bounds = BoundMode::kInvertingGradients;
   bool huber = false;  // the critic loss; MSE as in the reference
   int n_step = 1;
-  rl::ReplayOptions replay = {
-      .gamma = 0.95,
-      .batch_size = 128,
-      .buffer_size = 40'000,
-      .train = {.start = 500, .every = 1, .gradient_steps = 1},
-      .target = {.mode = rl::TargetMode::kPolyak, .tau = 0.005, .period = 1000}};
+  rl::ReplayOptions replay = rl::kHighLevelReplay;
   rl::Schedule epsilon = rl::Schedule::linear(0.5, 0.01, 10'000);
   rl::Schedule param_noise = rl::Schedule::linear(0.2, 0.001, 10'000);  // sigma, normalised units
 };

@@ -30,6 +30,16 @@ struct ReplayOptions {
   TargetSync target = {.mode = TargetMode::kPolyak, .tau = 0.005};
 };
 
+// Typical values for a high level on highway driving (../shared/spec/algorithms.md: gamma
+// 0.9-0.95, batch 128-256, buffer 20k-40k, tau 0.005), the defaults of dqn and pac: a 500-step
+// warm-up, Polyak averaging, or a hard copy every 1000 updates when `target.update: hard`.
+inline const ReplayOptions kHighLevelReplay = {
+    .gamma = 0.95,
+    .batch_size = 128,
+    .buffer_size = 40'000,
+    .train = {.start = 500, .every = 1, .gradient_steps = 1},
+    .target = {.mode = TargetMode::kPolyak, .tau = 0.005, .period = 1000}};
+
 MTHRL_API std::vector<KeySpec> replay_keys(const ReplayOptions& defaults);
 MTHRL_API ReplayOptions read_replay(const Settings& settings);
 
