@@ -18,9 +18,9 @@ inline mthrl::Registry& registry() {
   static mthrl::Registry* r = [] {
     auto* reg = new mthrl::Registry(mthrl::Registry::Options{
         .plugin_dirs = {}, .use_environment = false, .use_default_dir = false});
-    for (const char* name :
-         {"mthrl_guidance_hybrid_quintic.so", "mthrl_guidance_discrete.so",
-          "mthrl_guidance_continuous.so", "mthrl_env_highway.so", "mthrl_policy_td3.so"}) {
+    for (const char* name : {"mthrl_guidance_hybrid_quintic.so", "mthrl_guidance_discrete.so",
+                             "mthrl_guidance_continuous.so", "mthrl_env_highway.so",
+                             "mthrl_policy_td3.so", "mthrl_policy_rule.so"}) {
       const std::filesystem::path file = std::filesystem::path(MTHRL_PLUGIN_DIR) / name;
       if (std::filesystem::exists(file)) reg->load(file);
     }
