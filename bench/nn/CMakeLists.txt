@@ -18,3 +18,11 @@ endif()
 mthrl_add_bench(nn_act_bench SOURCES act_bench.cpp)
 target_compile_options(nn_act_bench PRIVATE -Wno-maybe-uninitialized)
 target_compile_definitions(nn_act_bench PRIVATE EIGEN_DONT_PARALLELIZE)
+
+# Threads against one thread and against two single-threaded runs (docs/nn.md, "Why one thread"),
+# with Eigen's OpenMP GEMM; only where CMake finds OpenMP.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  mthrl_add_bench(nn_threads_bench SOURCES threads_bench.cpp LIBS OpenMP::OpenMP_CXX)
+  target_compile_options(nn_threads_bench PRIVATE -Wno-maybe-uninitialized)
+endif()
