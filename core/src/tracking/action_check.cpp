@@ -28,17 +28,4 @@ double clamp_parameter(const HighAction& action, std::size_t index, double low, 
   return std::clamp(value, low, high);
 }
 
-HighAction clamp_action(const HighAction& action, const HighActionSpace& space) {
-  const int count = static_cast<int>(space.options.size());
-  // The option is checked before its bounds are looked up.
-  check_action_shape(action, count, action.params.size());
-  const HighActionSpace::Option& bounds = space.options[action.option];
-  check_action_shape(action, count, bounds.low.size());
-  HighAction clamped = action;
-  for (std::size_t i = 0; i < clamped.params.size(); ++i) {
-    clamped.params[i] = clamp_parameter(action, i, bounds.low[i], bounds.high[i]);
-  }
-  return clamped;
-}
-
 }  // namespace mthrl::tracking

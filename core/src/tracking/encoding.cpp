@@ -20,11 +20,6 @@ float scaled(double value, double inverse_scale) {
 
 }  // namespace
 
-void encode_guidance(const MotionGuidance& guidance, int option_count, int points,
-                     const EncodingOptions& options, std::span<float> out) {
-  GuidanceEncoder(option_count, points, options)(guidance, out);
-}
-
 GuidanceEncoder::GuidanceEncoder(int option_count, int points, const EncodingOptions& options)
     : option_count_(option_count),
       points_(points),

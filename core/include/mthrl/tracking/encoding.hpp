@@ -27,18 +27,14 @@ inline std::size_t encoded_size(int option_count, int points) {
   return static_cast<std::size_t>(option_count + 3 + 3 * points);
 }
 
-// Throws std::invalid_argument when out.size() != encoded_size(option_count, points), the
-// guidance has no point, or its observed option is not in [0, option_count).
-MTHRL_API void encode_guidance(const MotionGuidance& guidance, int option_count, int points,
-                               const EncodingOptions& options, std::span<float> out);
-
-// encode_guidance() for one layout, with the reciprocals of the scales computed once: what a
-// guidance plugin calls every low-level step.
+// The encoding of one layout (K = option_count, g = points), with the reciprocals of the scales
+// computed once: what a guidance plugin calls every low-level step.
 class MTHRL_API GuidanceEncoder {
  public:
   GuidanceEncoder(int option_count, int points, const EncodingOptions& options);
   std::size_t size() const { return encoded_size(option_count_, points_); }
-  // encode_guidance(guidance, option_count, points, options, out), with the same checks.
+  // Writes the encoding of `guidance` into `out`. Throws std::invalid_argument when
+  // out.size() != size(), the guidance has no point, or its observed option is not in [0, K).
   void operator()(const MotionGuidance& guidance, std::span<float> out) const;
 
   // The two halves of update() + operator(), for an update that relabels between them (see
