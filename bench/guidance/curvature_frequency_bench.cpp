@@ -73,9 +73,8 @@ void BM_PaperScenarioBuilds(benchmark::State& state) {
         build_seconds +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         ++builds;
-        const auto& asked = space.options[action.option];
-        const double distance = std::clamp(action.params[0], asked.low[0], asked.high[0]);
-        if (guidance.action.params[0] > distance + 1e-9) ++ceres;
+        // The distance was drawn within its bounds, so the build did not clamp it.
+        if (guidance.action.params[0] > action.params[0] + 1e-9) ++ceres;
         min_speed = std::min(min_speed, env->scene().ego().speed);
       } else {
         g->update_and_encode(guidance, env->scene(), encoding);
