@@ -31,6 +31,9 @@ if(MTHRL_BUILD_BENCH)
 endif()
 
 add_subdirectory(core)
+if(MTHRL_BUILD_TESTS OR MTHRL_BUILD_BENCH)
+  add_subdirectory(testing)  # test doubles for tests and benchmarks, not part of the SDK
+endif()
 add_subdirectory(plugins)
 if(MTHRL_BUILD_TESTS)
   add_subdirectory(tests)

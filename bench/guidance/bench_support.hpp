@@ -9,7 +9,7 @@
 #include "mthrl/config/schema.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/registry.hpp"
-#include "mthrl/tracking/straight_road_scene.hpp"
+#include "mthrl/testing/straight_road_scene.hpp"
 
 namespace mthrl_bench {
 
@@ -36,8 +36,8 @@ std::shared_ptr<T> make(mthrl::PluginKind kind, const std::string& name, const s
 }
 
 // The ego in the middle of three lanes, at 25 m/s unless told, with a slight heading.
-inline mthrl::tracking::StraightRoadScene highway_scene(double speed = 25) {
-  mthrl::tracking::StraightRoadScene scene(3, 4.0);
+inline mthrl::testing::StraightRoadScene highway_scene(double speed = 25) {
+  mthrl::testing::StraightRoadScene scene(3, 4.0);
   scene.ego_state().x = 100;
   scene.ego_state().y = 4.3;
   scene.ego_state().heading = 0.02;

@@ -13,9 +13,9 @@
 #include "mthrl/env.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/registry.hpp"
-#include "mthrl/tracking/ego_frame.hpp"
-#include "mthrl/tracking/scene_controllers.hpp"
-#include "mthrl/tracking/stanley.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
+#include "mthrl/driving/scene_controllers.hpp"
+#include "mthrl/driving/stanley.hpp"
 
 namespace mthrl {
 namespace {
@@ -68,8 +68,8 @@ TEST(GuidanceHighway, StanleyTracksAHybridLaneChange) {
   const int steps = 100;  // 10 s of 0.1 s control steps
   for (int step = 0; step < steps; ++step) {
     guidance->update(g, scene);
-    const tracking::StanleyCommand c = tracking::stanley(g, scene);
-    const double a = std::clamp(tracking::idm_ego_acceleration(scene, 25.0), -3.0, 3.0);
+    const driving::StanleyCommand c = driving::stanley(g, scene);
+    const double a = std::clamp(driving::idm_ego_acceleration(scene, 25.0), -3.0, 3.0);
     const std::vector<double> action = {c.steering, a};
     const StepResult r = env->step(action);
     ASSERT_FALSE(r.terminated) << "step " << step;

@@ -12,7 +12,7 @@
 #include "mthrl/config/schema.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/registry.hpp"
-#include "mthrl/tracking/straight_road_scene.hpp"
+#include "mthrl/testing/straight_road_scene.hpp"
 
 namespace mthrl {
 namespace {
@@ -45,8 +45,8 @@ std::shared_ptr<Guidance> make(const Case& c) {
 }
 
 // Three 4 m lanes, the ego in the middle one at `speed`, slightly off-centre and turned.
-tracking::StraightRoadScene scene_at(double x, double speed) {
-  tracking::StraightRoadScene scene(3, 4.0);
+testing::StraightRoadScene scene_at(double x, double speed) {
+  testing::StraightRoadScene scene(3, 4.0);
   scene.ego_state().x = x;
   scene.ego_state().y = 4.3;
   scene.ego_state().heading = 0.03;
@@ -97,11 +97,11 @@ class GuidanceReuse : public testing::TestWithParam<Case> {};
 
 TEST_P(GuidanceReuse, BuildIntoAnUsedGuidanceEqualsAFreshBuild) {
   const auto g = make(GetParam());
-  const tracking::StraightRoadScene scene = scene_at(100, 25);
+  const testing::StraightRoadScene scene = scene_at(100, 25);
   const MotionGuidance fresh = g->build(lane_change(*g, scene), scene);
 
   // The slot held a guidance of another state, updated until most points were dropped.
-  tracking::StraightRoadScene other = scene_at(10, 12);
+  testing::StraightRoadScene other = scene_at(10, 12);
   MotionGuidance reused = g->build(lane_change(*g, other), other);
   other.ego_state().x += 60;
   other.set_time(2.0);
@@ -113,7 +113,7 @@ TEST_P(GuidanceReuse, BuildIntoAnUsedGuidanceEqualsAFreshBuild) {
 
 TEST_P(GuidanceReuse, ActionSpaceIntoAnUsedSpaceEqualsAFreshOne) {
   const auto g = make(GetParam());
-  const tracking::StraightRoadScene scene = scene_at(100, 25);
+  const testing::StraightRoadScene scene = scene_at(100, 25);
   const HighActionSpace fresh = g->action_space(scene);
   // Another plugin's space at another speed: other option count, names and bounds.
   for (const Case& other :
@@ -139,7 +139,7 @@ TEST_P(GuidanceReuse, UpdateAndEncodeEqualsUpdateThenEncode) {
   std::uniform_real_distribution<double> forward(0.5, 4.0), sideways(0.0, 0.45), turn(-0.05, 0.05);
   bool dropped = false, relabelled = false;
   for (int trial = 0; trial < 20; ++trial) {
-    tracking::StraightRoadScene scene = scene_at(100, 25);
+    testing::StraightRoadScene scene = scene_at(100, 25);
     MotionGuidance separate = g->build(lane_change(*g, scene), scene);
     MotionGuidance fused = separate;
     std::vector<float> z_separate(g->encoding_size()), z_fused(g->encoding_size());
@@ -164,7 +164,7 @@ TEST_P(GuidanceReuse, UpdateAndEncodeEqualsUpdateThenEncode) {
 
 TEST_P(GuidanceReuse, UpdateAndEncodeChecksTheOutputSize) {
   const auto g = make(GetParam());
-  const tracking::StraightRoadScene scene = scene_at(100, 25);
+  const testing::StraightRoadScene scene = scene_at(100, 25);
   MotionGuidance m = g->build(lane_change(*g, scene), scene);
   std::vector<float> wrong(g->encoding_size() - 1);
   EXPECT_THROW(g->update_and_encode(m, scene, wrong), std::invalid_argument);
@@ -193,7 +193,7 @@ class RecordingGuidance final : public Guidance {
 
 TEST(GuidanceReuseDefault, UpdateAndEncodeCallsUpdateThenEncode) {
   const RecordingGuidance g;
-  const tracking::StraightRoadScene scene = scene_at(0, 10);
+  const testing::StraightRoadScene scene = scene_at(0, 10);
   MotionGuidance m;
   std::vector<float> z(3);
   g.update_and_encode(m, scene, z);

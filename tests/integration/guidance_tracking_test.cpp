@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "mthrl/driving/bicycle.hpp"
-#include "mthrl/tracking/ego_frame.hpp"
-#include "mthrl/tracking/fast_atan.hpp"
-#include "mthrl/tracking/incremental_update.hpp"
-#include "mthrl/tracking/path_guidance.hpp"
-#include "mthrl/tracking/scene_controllers.hpp"
-#include "mthrl/tracking/stanley.hpp"
-#include "mthrl/tracking/straight_road_scene.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
+#include "mthrl/guidance/fast_atan.hpp"
+#include "mthrl/guidance/incremental_update.hpp"
+#include "mthrl/guidance/path_guidance.hpp"
+#include "mthrl/driving/scene_controllers.hpp"
+#include "mthrl/driving/stanley.hpp"
+#include "mthrl/testing/straight_road_scene.hpp"
 
-namespace mthrl::tracking {
+namespace mthrl::guidance {
 namespace {
 
 std::vector<PathPoint> straight_line(double y, double heading = 0) {
@@ -141,4 +141,4 @@ TEST(GuidanceSceneControllers, LaneFollowerSteersTowardsTheTargetLane) {
 }
 
 }  // namespace
-}  // namespace mthrl::tracking
+}  // namespace mthrl::guidance

@@ -1,9 +1,9 @@
 #pragma once
 // Shared by the policy plugins' tests: building a policy (from its options or from a config),
-// training it on the double integrator (mthrl/rl/double_integrator.hpp), resuming it, and
+// training it on the double integrator (mthrl/testing/double_integrator.hpp), resuming it, and
 // reading its state and parameters as bytes for bit-exact comparisons.
 //
-//   auto p = testing::make_policy<Td3Learner>(rl::DoubleIntegrator::policy_setup(7), options);
+//   auto p = testing::make_policy<Td3Learner>(testing::DoubleIntegrator::policy_setup(7), options);
 //   auto q = testing::policy_from_config<DqnPolicy>(describe(), "{gamma: 0.9}", setup);
 //   EXPECT_GT(testing::trained_greedy_return(*p, 6000), -6.5);
 //   auto run = testing::train_straight_and_resumed<Td3Learner>(make, 800, 1500);
@@ -24,7 +24,7 @@
 #include "mthrl/policy.hpp"
 #include "mthrl/rl/actor_critic_options.hpp"
 #include "mthrl/rl/critic_ensemble.hpp"
-#include "mthrl/rl/double_integrator.hpp"
+#include "mthrl/testing/double_integrator.hpp"
 
 namespace mthrl::testing {
 
@@ -116,9 +116,9 @@ inline void use_small_actor_critic(rl::ActorCriticOptions& options) {
 // x0 = -1, -0.5, 0.5 and 1 (doing nothing returns -31.25).
 inline double trained_greedy_return(Policy& policy, int steps) {
   constexpr std::array<double, 4> kStarts = {-1.0, -0.5, 0.5, 1.0};
-  rl::DoubleIntegrator env(1);
-  rl::run_training(policy, env, steps);
-  return rl::greedy_return(policy, kStarts);
+  testing::DoubleIntegrator env(1);
+  testing::run_training(policy, env, steps);
+  return testing::greedy_return(policy, kStarts);
 }
 
 template <typename P>
@@ -132,13 +132,13 @@ struct ResumedRun {
 template <typename P, typename Make>
 ResumedRun<P> train_straight_and_resumed(const Make& make, int split, int total) {
   ResumedRun<P> run{make(7), nullptr};
-  rl::DoubleIntegrator env_a(1);
-  rl::run_training(*run.straight, env_a, total);
+  testing::DoubleIntegrator env_a(1);
+  testing::run_training(*run.straight, env_a, total);
   std::unique_ptr<P> first = make(7);
-  rl::DoubleIntegrator env_b(1);
-  rl::run_training(*first, env_b, split);
+  testing::DoubleIntegrator env_b(1);
+  testing::run_training(*first, env_b, split);
   run.resumed = resume(std::move(first), make(999));
-  rl::run_training(*run.resumed, env_b, total - split);
+  testing::run_training(*run.resumed, env_b, total - split);
   return run;
 }
 

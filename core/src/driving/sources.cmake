@@ -1,3 +1,5 @@
-# Driving models shared by the plugins (IDM, highway-env's lane follower, kinematic bicycle).
+# Driving models and controllers shared by the plugins (IDM, highway-env's lane follower, the
+# kinematic bicycle, Stanley path tracking, and the controllers fed from a DrivingScene).
 list(APPEND MTHRL_DRIVING_SOURCES src/driving/math.cpp src/driving/idm.cpp
-     src/driving/lane_follower.cpp src/driving/bicycle.cpp)
+     src/driving/lane_follower.cpp src/driving/bicycle.cpp src/driving/stanley.cpp
+     src/driving/scene_controllers.cpp)

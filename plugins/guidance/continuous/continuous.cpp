@@ -4,21 +4,21 @@
 #include <memory>
 
 #include "continuous_guidance.hpp"
-#include "mthrl/tracking/guidance_keys.hpp"
+#include "mthrl/guidance/guidance_keys.hpp"
 
 namespace mthrl::continuous {
 
 namespace {
 
 std::vector<KeySpec> keys() {
-  std::vector<KeySpec> k = tracking::path_keys();
-  tracking::append_keys(k, tracking::distance_bound_keys());
+  std::vector<KeySpec> k = guidance::path_keys();
+  guidance::append_keys(k, guidance::distance_bound_keys());
   return k;
 }
 
 std::unique_ptr<PluginObject> create(const Settings& s) {
   return std::make_unique<ContinuousGuidance>(Options{
-      tracking::read_sampling(s), tracking::read_encoding(s), tracking::read_distance_bounds(s)});
+      guidance::read_sampling(s), guidance::read_encoding(s), guidance::read_distance_bounds(s)});
 }
 
 }  // namespace

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mthrl/tracking/action_check.hpp"
-#include "mthrl/tracking/ego_frame.hpp"
-#include "mthrl/tracking/lane_options.hpp"
+#include "mthrl/guidance/action_check.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
+#include "mthrl/guidance/lane_options.hpp"
 
 namespace mthrl::continuous {
 
@@ -14,7 +14,7 @@ namespace {
 // The lane whose centreline is nearest the point (x, y) of `origin`'s frame.
 int nearest_lane(const DrivingScene& scene, const FrenetOrigin& origin, double x, double y) {
   double wx = 0, wy = 0;
-  tracking::frame_to_world(scene, origin, {x, y, 0, 0, 0}, &wx, &wy);
+  guidance::frame_to_world(scene, origin, {x, y, 0, 0, 0}, &wx, &wy);
   int best = 0;
   double best_offset = std::abs(scene.to_frenet(0, wx, wy).r);
   for (int lane = 1; lane < scene.lane_count(); ++lane) {
@@ -26,19 +26,19 @@ int nearest_lane(const DrivingScene& scene, const FrenetOrigin& origin, double x
 
 // The bounds of (x_g, y_g) from the ego at `origin`.
 struct TargetBounds {
-  tracking::DistanceInterval x;
+  guidance::DistanceInterval x;
   double y_low = 0, y_high = 0;
 };
 
 TargetBounds target_bounds(const DrivingScene& scene, const FrenetOrigin& origin,
-                           const tracking::DistanceBoundsOptions& bounds) {
+                           const guidance::DistanceBoundsOptions& bounds) {
   const VehicleState& ego = scene.ego();
   const int n = scene.lane_count();
   TargetBounds b;
-  b.x = tracking::distance_bounds(scene.lane_width(ego.lane), ego.speed, bounds);
-  b.y_low = tracking::lane_centre_offset(scene, origin, tracking::target_lane(ego.lane, 0, n));
-  b.y_high = tracking::lane_centre_offset(
-      scene, origin, tracking::target_lane(ego.lane, tracking::kLaneOptionCount - 1, n));
+  b.x = guidance::distance_bounds(scene.lane_width(ego.lane), ego.speed, bounds);
+  b.y_low = guidance::lane_centre_offset(scene, origin, guidance::target_lane(ego.lane, 0, n));
+  b.y_high = guidance::lane_centre_offset(
+      scene, origin, guidance::target_lane(ego.lane, guidance::kLaneOptionCount - 1, n));
   return b;
 }
 
@@ -48,7 +48,7 @@ ContinuousGuidance::ContinuousGuidance(const Options& options)
     : PathGuidanceBase(1, options.sampling, options.encoding), options_(options) {}
 
 void ContinuousGuidance::action_space_into(const DrivingScene& scene, HighActionSpace& out) const {
-  const FrenetOrigin origin = tracking::ego_origin(scene, scene.ego().lane);
+  const FrenetOrigin origin = guidance::ego_origin(scene, scene.ego().lane);
   const TargetBounds b = target_bounds(scene, origin, options_.bounds);
   out.options.resize(1);
   HighActionSpace::Option& option = out.options[0];
@@ -59,16 +59,16 @@ void ContinuousGuidance::action_space_into(const DrivingScene& scene, HighAction
 
 void ContinuousGuidance::build_into(const HighAction& action, const DrivingScene& scene,
                                     MotionGuidance& out) const {
-  tracking::check_action_shape(action, 1, 2);
+  guidance::check_action_shape(action, 1, 2);
   const VehicleState& ego = scene.ego();
-  const FrenetOrigin origin = tracking::ego_origin(scene, ego.lane);
+  const FrenetOrigin origin = guidance::ego_origin(scene, ego.lane);
   const TargetBounds b = target_bounds(scene, origin, options_.bounds);
-  const double x = tracking::clamp_parameter(action, 0, b.x.low, b.x.high);
-  const double y = tracking::clamp_parameter(action, 1, b.y_low, b.y_high);
-  const tracking::Quintic path = tracking::solve_quintic(
-      tracking::target_conditions(tracking::ego_heading_in_lane(scene, ego.lane), x, y));
+  const double x = guidance::clamp_parameter(action, 0, b.x.low, b.x.high);
+  const double y = guidance::clamp_parameter(action, 1, b.y_low, b.y_high);
+  const guidance::Quintic path = guidance::solve_quintic(
+      guidance::target_conditions(guidance::ego_heading_in_lane(scene, ego.lane), x, y));
 
-  tracking::fill_path_guidance(path, origin, nearest_lane(scene, origin, x, y), ego.speed,
+  guidance::fill_path_guidance(path, origin, nearest_lane(scene, origin, x, y), ego.speed,
                                options_.sampling, out);
   out.action.option = 0;
   out.action.params.assign({x, y});

@@ -4,18 +4,18 @@
 // closed-form quintic arriving parallel to the lane.
 
 #include "mthrl/plugin.hpp"
-#include "mthrl/tracking/distance_bounds.hpp"
-#include "mthrl/tracking/path_guidance_base.hpp"
+#include "mthrl/guidance/distance_bounds.hpp"
+#include "mthrl/guidance/path_guidance_base.hpp"
 
 namespace mthrl::continuous {
 
 struct Options {
-  tracking::SamplingOptions sampling;
-  tracking::EncodingOptions encoding;
-  tracking::DistanceBoundsOptions bounds;
+  guidance::SamplingOptions sampling;
+  guidance::EncodingOptions encoding;
+  guidance::DistanceBoundsOptions bounds;
 };
 
-class ContinuousGuidance final : public tracking::PathGuidanceBase {
+class ContinuousGuidance final : public guidance::PathGuidanceBase {
  public:
   explicit ContinuousGuidance(const Options& options);
 

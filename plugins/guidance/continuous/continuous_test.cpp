@@ -6,8 +6,8 @@
 
 #include "continuous_guidance.hpp"
 #include "mthrl/config/schema.hpp"
-#include "mthrl/tracking/ego_frame.hpp"
-#include "mthrl/tracking/straight_road_scene.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
+#include "mthrl/testing/straight_road_scene.hpp"
 
 namespace mthrl::continuous {
 namespace {
@@ -17,8 +17,8 @@ std::unique_ptr<Guidance> make(const std::string& yaml = "{}") {
   return std::unique_ptr<Guidance>(dynamic_cast<Guidance*>(object.release()));
 }
 
-tracking::StraightRoadScene scene_at(double y, double speed, double heading = 0) {
-  tracking::StraightRoadScene scene(3, 4.0);
+testing::StraightRoadScene scene_at(double y, double speed, double heading = 0) {
+  testing::StraightRoadScene scene(3, 4.0);
   scene.ego_state().x = 50;
   scene.ego_state().y = y;
   scene.ego_state().speed = speed;
@@ -47,7 +47,7 @@ TEST(GuidanceContinuous, BoundsDependOnSpeedAndLanePosition) {
 
 TEST(GuidanceContinuous, BuildsAQuinticToTheTargetPoint) {
   const auto g = make();
-  const tracking::StraightRoadScene scene = scene_at(4.0, 20, -0.03);
+  const testing::StraightRoadScene scene = scene_at(4.0, 20, -0.03);
   const MotionGuidance m = g->build({0, {70.0, 2.5}}, scene);
   EXPECT_NEAR(m.target.x, 70.0, 1e-9);
   EXPECT_NEAR(m.target.y, 2.5, 1e-9);
@@ -65,7 +65,7 @@ TEST(GuidanceContinuous, BuildsAQuinticToTheTargetPoint) {
 
 TEST(GuidanceContinuous, ClampsTargetsAndRejectsNaN) {
   const auto g = make();
-  const tracking::StraightRoadScene scene = scene_at(4.0, 20);
+  const testing::StraightRoadScene scene = scene_at(4.0, 20);
   const MotionGuidance m = g->build({0, {1e4, -20.0}}, scene);
   EXPECT_NEAR(m.target.x, 80.0, 1e-9);
   EXPECT_NEAR(m.target.y, -4.0, 1e-9);
@@ -78,16 +78,16 @@ TEST(GuidanceContinuous, ClampsTargetsAndRejectsNaN) {
 
 TEST(GuidanceContinuous, UpdateTracksTheRemainingTarget) {
   const auto g = make();
-  tracking::StraightRoadScene scene = scene_at(4.0, 20);
+  testing::StraightRoadScene scene = scene_at(4.0, 20);
   MotionGuidance m = g->build({0, {70.0, 2.5}}, scene);
   double wx, wy;
-  tracking::frame_to_world(scene, m.frame, m.target, &wx, &wy);
+  guidance::frame_to_world(scene, m.frame, m.target, &wx, &wy);
   scene.ego_state().x += 20;
   scene.ego_state().y += 0.4;
   scene.set_time(1.0);
   g->update(m, scene);
   double ux, uy;
-  tracking::frame_to_world(scene, m.frame, m.target, &ux, &uy);
+  guidance::frame_to_world(scene, m.frame, m.target, &ux, &uy);
   EXPECT_NEAR(ux, wx, 1e-9);
   EXPECT_NEAR(uy, wy, 1e-9);
   EXPECT_NEAR(m.observed.params[0], 50.0, 1e-9);

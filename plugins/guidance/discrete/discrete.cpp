@@ -5,7 +5,7 @@
 
 #include "discrete_guidance.hpp"
 #include "mthrl/config/error.hpp"
-#include "mthrl/tracking/guidance_keys.hpp"
+#include "mthrl/guidance/guidance_keys.hpp"
 
 namespace mthrl::discrete {
 
@@ -26,14 +26,14 @@ std::vector<KeySpec> keys() {
           .above(0)
           .doc("shortest path to the target-lane centre [m]"),
   };
-  tracking::append_keys(k, tracking::path_keys());
+  guidance::append_keys(k, guidance::path_keys());
   return k;
 }
 
 std::unique_ptr<PluginObject> create(const Settings& s) {
   Options o;
-  o.sampling = tracking::read_sampling(s);
-  o.encoding = tracking::read_encoding(s);
+  o.sampling = guidance::read_sampling(s);
+  o.encoding = guidance::read_encoding(s);
   o.speed_options = s.boolean("speed_options");
   o.target_speeds = s.reals("target_speeds");
   o.lane_change_time = s.real("lane_change_time");

@@ -12,20 +12,20 @@
 #include <vector>
 
 #include "mthrl/plugin.hpp"
-#include "mthrl/tracking/path_guidance_base.hpp"
+#include "mthrl/guidance/path_guidance_base.hpp"
 
 namespace mthrl::discrete {
 
 struct Options {
-  tracking::SamplingOptions sampling;
-  tracking::EncodingOptions encoding;
+  guidance::SamplingOptions sampling;
+  guidance::EncodingOptions encoding;
   bool speed_options = false;
   std::vector<double> target_speeds = {20.0, 25.0, 30.0};  // ascending [m/s]
   double lane_change_time = 3.0;  // the path reaches the target lane after this long [s]
   double min_distance = 5.0;      // ... and never in less than this distance [m]
 };
 
-class DiscreteGuidance final : public tracking::PathGuidanceBase {
+class DiscreteGuidance final : public guidance::PathGuidanceBase {
  public:
   explicit DiscreteGuidance(const Options& options);
 

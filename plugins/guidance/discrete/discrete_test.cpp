@@ -5,7 +5,7 @@
 #include "discrete_guidance.hpp"
 #include "mthrl/config/error.hpp"
 #include "mthrl/config/schema.hpp"
-#include "mthrl/tracking/straight_road_scene.hpp"
+#include "mthrl/testing/straight_road_scene.hpp"
 
 namespace mthrl::discrete {
 namespace {
@@ -19,8 +19,8 @@ std::unique_ptr<Guidance> make(const std::string& yaml = "{}") {
   return std::unique_ptr<Guidance>(dynamic_cast<Guidance*>(object.release()));
 }
 
-tracking::StraightRoadScene scene_at(double y, double speed) {
-  tracking::StraightRoadScene scene(3, 4.0);
+testing::StraightRoadScene scene_at(double y, double speed) {
+  testing::StraightRoadScene scene(3, 4.0);
   scene.ego_state().x = 10;
   scene.ego_state().y = y;
   scene.ego_state().speed = speed;
@@ -48,7 +48,7 @@ TEST(GuidanceDiscrete, LaneChangeHasAFixedShapeScaledBySpeed) {
     EXPECT_NEAR(m.target.x, 3.0 * v, 1e-9);
     EXPECT_NEAR(m.target.y, 3.7, 1e-9);
     // Same shape: half way along, y is half the offset (the quintic is odd about its middle).
-    const tracking::Quintic shape = tracking::solve_quintic({3.0 * v, {}, {3.7, 0, 0}});
+    const guidance::Quintic shape = guidance::solve_quintic({3.0 * v, {}, {3.7, 0, 0}});
     for (const PathPoint& p : m.points) {
       EXPECT_NEAR(p.y, shape.y(std::min(p.x, 3.0 * v)), 1e-9);
       EXPECT_EQ(p.speed, v < 22.5 ? 20.0 : 25.0);
@@ -60,7 +60,7 @@ TEST(GuidanceDiscrete, LaneChangeHasAFixedShapeScaledBySpeed) {
 
 TEST(GuidanceDiscrete, TargetSpeedsStepAlongTheLadder) {
   const auto g = make("{speed_options: true}");
-  const tracking::StraightRoadScene scene = scene_at(4, 23);  // nearest level 25
+  const testing::StraightRoadScene scene = scene_at(4, 23);  // nearest level 25
   EXPECT_EQ(g->build({kKeep * 3 + kSlower, {}}, scene).target.speed, 20.0);
   EXPECT_EQ(g->build({kKeep * 3 + kSame, {}}, scene).target.speed, 25.0);
   EXPECT_EQ(g->build({kKeep * 3 + kFaster, {}}, scene).target.speed, 30.0);
@@ -85,7 +85,7 @@ TEST(GuidanceDiscrete, EdgesAndBadInput) {
 
 TEST(GuidanceDiscrete, RelabelsLaneAndSpeedOnceReached) {
   const auto g = make("{speed_options: true}");
-  tracking::StraightRoadScene scene = scene_at(4, 24);
+  testing::StraightRoadScene scene = scene_at(4, 24);
   MotionGuidance m = g->build({kLeft * 3 + kFaster, {}}, scene);
   EXPECT_EQ(m.observed.option, kLeft * 3 + kFaster);
   // Half-way over, still in lane 1, and faster.

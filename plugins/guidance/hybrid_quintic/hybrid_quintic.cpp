@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "hybrid_quintic_guidance.hpp"
-#include "mthrl/tracking/guidance_keys.hpp"
+#include "mthrl/guidance/guidance_keys.hpp"
 
 namespace mthrl::hybrid_quintic {
 
@@ -31,16 +31,16 @@ std::vector<KeySpec> keys() {
       KeySpec::boolean("bvp.skip_feasible_start", d.skip_feasible_start)
           .doc("return the closed-form start without Ceres when no soft residual is active"),
   };
-  tracking::append_keys(k, tracking::path_keys());
-  tracking::append_keys(k, tracking::distance_bound_keys());
+  guidance::append_keys(k, guidance::path_keys());
+  guidance::append_keys(k, guidance::distance_bound_keys());
   return k;
 }
 
 std::unique_ptr<PluginObject> create(const Settings& s) {
   Options o;
-  o.sampling = tracking::read_sampling(s);
-  o.encoding = tracking::read_encoding(s);
-  o.bounds = tracking::read_distance_bounds(s);
+  o.sampling = guidance::read_sampling(s);
+  o.encoding = guidance::read_encoding(s);
+  o.bounds = guidance::read_distance_bounds(s);
   o.bvp.curvature_weight = s.real("bvp.curvature_weight");
   o.bvp.boundary_weight = s.real("bvp.boundary_weight");
   o.bvp.length_weight = s.real("bvp.length_weight");

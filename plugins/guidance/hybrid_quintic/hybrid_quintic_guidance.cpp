@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "mthrl/tracking/action_check.hpp"
-#include "mthrl/tracking/ego_frame.hpp"
-#include "mthrl/tracking/lane_options.hpp"
+#include "mthrl/guidance/action_check.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
+#include "mthrl/guidance/lane_options.hpp"
 
 namespace mthrl::hybrid_quintic {
 
@@ -15,33 +15,33 @@ namespace {
 struct OptionTarget {
   int lane = 0;
   double offset = 0;
-  tracking::DistanceInterval distance;
+  guidance::DistanceInterval distance;
 };
 
 OptionTarget option_target(const DrivingScene& scene, const FrenetOrigin& origin, int option,
-                           const tracking::DistanceBoundsOptions& bounds) {
+                           const guidance::DistanceBoundsOptions& bounds) {
   const VehicleState& ego = scene.ego();
   OptionTarget t;
-  t.lane = tracking::target_lane(ego.lane, option, scene.lane_count());
-  t.offset = tracking::lane_centre_offset(scene, origin, t.lane);
-  t.distance = tracking::distance_bounds(t.offset, ego.speed, bounds);
+  t.lane = guidance::target_lane(ego.lane, option, scene.lane_count());
+  t.offset = guidance::lane_centre_offset(scene, origin, t.lane);
+  t.distance = guidance::distance_bounds(t.offset, ego.speed, bounds);
   return t;
 }
 
 }  // namespace
 
 HybridQuinticGuidance::HybridQuinticGuidance(const Options& options)
-    : PathGuidanceBase(tracking::kLaneOptionCount, options.sampling, options.encoding),
+    : PathGuidanceBase(guidance::kLaneOptionCount, options.sampling, options.encoding),
       options_(options) {}
 
 void HybridQuinticGuidance::action_space_into(const DrivingScene& scene,
                                               HighActionSpace& out) const {
-  const FrenetOrigin origin = tracking::ego_origin(scene, scene.ego().lane);
-  out.options.resize(tracking::kLaneOptionCount);
-  for (int o = 0; o < tracking::kLaneOptionCount; ++o) {
-    const tracking::DistanceInterval d = option_target(scene, origin, o, options_.bounds).distance;
+  const FrenetOrigin origin = guidance::ego_origin(scene, scene.ego().lane);
+  out.options.resize(guidance::kLaneOptionCount);
+  for (int o = 0; o < guidance::kLaneOptionCount; ++o) {
+    const guidance::DistanceInterval d = option_target(scene, origin, o, options_.bounds).distance;
     HighActionSpace::Option& option = out.options[o];
-    option.name = tracking::lane_option_name(o);
+    option.name = guidance::lane_option_name(o);
     option.low.assign(1, d.low);
     option.high.assign(1, d.high);
   }
@@ -50,25 +50,25 @@ void HybridQuinticGuidance::action_space_into(const DrivingScene& scene,
 void HybridQuinticGuidance::build_into(const HighAction& action, const DrivingScene& scene,
                                        MotionGuidance& out) const {
   // Only the chosen option's bounds are needed: action_space() would compute all three.
-  tracking::check_action_shape(action, tracking::kLaneOptionCount, 1);
+  guidance::check_action_shape(action, guidance::kLaneOptionCount, 1);
   const VehicleState& ego = scene.ego();
-  const FrenetOrigin origin = tracking::ego_origin(scene, ego.lane);
+  const FrenetOrigin origin = guidance::ego_origin(scene, ego.lane);
   const OptionTarget target = option_target(scene, origin, action.option, options_.bounds);
   const double distance =
-      tracking::clamp_parameter(action, 0, target.distance.low, target.distance.high);
-  const tracking::QuinticConditions conditions = tracking::target_conditions(
-      tracking::ego_heading_in_lane(scene, ego.lane), distance, target.offset);
+      guidance::clamp_parameter(action, 0, target.distance.low, target.distance.high);
+  const guidance::QuinticConditions conditions = guidance::target_conditions(
+      guidance::ego_heading_in_lane(scene, ego.lane), distance, target.offset);
   const BvpResult bvp = solve_quintic_bvp(conditions, options_.bvp);
 
-  tracking::fill_path_guidance(bvp.path, origin, target.lane, ego.speed, options_.sampling, out);
-  out.action.option = tracking::lane_option(ego.lane, target.lane);
+  guidance::fill_path_guidance(bvp.path, origin, target.lane, ego.speed, options_.sampling, out);
+  out.action.option = guidance::lane_option(ego.lane, target.lane);
   out.action.params.assign(1, bvp.path.length);
   out.observed = out.action;
 }
 
 void HybridQuinticGuidance::inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
                                          HighAction& out) const {
-  out.option = tracking::lane_option(scene.ego().lane, guidance.target_lane);
+  out.option = guidance::lane_option(scene.ego().lane, guidance.target_lane);
   out.params.assign(1, std::max(0.0, guidance.target.x));
 }
 

@@ -5,20 +5,20 @@
 // quintic BVP of quintic_bvp.hpp, sampled into g points.
 
 #include "mthrl/plugin.hpp"
-#include "mthrl/tracking/distance_bounds.hpp"
-#include "mthrl/tracking/path_guidance_base.hpp"
+#include "mthrl/guidance/distance_bounds.hpp"
+#include "mthrl/guidance/path_guidance_base.hpp"
 #include "quintic_bvp.hpp"
 
 namespace mthrl::hybrid_quintic {
 
 struct Options {
-  tracking::SamplingOptions sampling;
-  tracking::EncodingOptions encoding;
-  tracking::DistanceBoundsOptions bounds;
+  guidance::SamplingOptions sampling;
+  guidance::EncodingOptions encoding;
+  guidance::DistanceBoundsOptions bounds;
   BvpOptions bvp;
 };
 
-class HybridQuinticGuidance final : public tracking::PathGuidanceBase {
+class HybridQuinticGuidance final : public guidance::PathGuidanceBase {
  public:
   explicit HybridQuinticGuidance(const Options& options);
 

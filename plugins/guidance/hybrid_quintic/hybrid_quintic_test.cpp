@@ -7,8 +7,8 @@
 
 #include "hybrid_quintic_guidance.hpp"
 #include "mthrl/config/schema.hpp"
-#include "mthrl/tracking/ego_frame.hpp"
-#include "mthrl/tracking/straight_road_scene.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
+#include "mthrl/testing/straight_road_scene.hpp"
 
 namespace mthrl::hybrid_quintic {
 namespace {
@@ -21,8 +21,8 @@ std::unique_ptr<Guidance> make(const std::string& yaml = "{}") {
 }
 
 // Three 4 m lanes; the ego centred in the middle one.
-tracking::StraightRoadScene middle_lane_scene(double speed, double heading = 0) {
-  tracking::StraightRoadScene scene(3, 4.0);
+testing::StraightRoadScene middle_lane_scene(double speed, double heading = 0) {
+  testing::StraightRoadScene scene(3, 4.0);
   VehicleState& ego = scene.ego_state();
   ego.x = 100;
   ego.y = 4;
@@ -65,7 +65,7 @@ TEST(GuidanceHybridQuintic, BoundsFollowConfiguredValues) {
 
 TEST(GuidanceHybridQuintic, BuildsTheQuinticPathToTheTargetLaneCentre) {
   const auto g = make();
-  const tracking::StraightRoadScene scene = middle_lane_scene(25, 0.05);
+  const testing::StraightRoadScene scene = middle_lane_scene(25, 0.05);
   const MotionGuidance m = g->build({kRight, {90.0}}, scene);
 
   EXPECT_EQ(m.target_lane, 2);
@@ -95,7 +95,7 @@ TEST(GuidanceHybridQuintic, BuildsTheQuinticPathToTheTargetLaneCentre) {
 
 TEST(GuidanceHybridQuintic, ClampsDistanceAndRejectsNonFiniteInput) {
   const auto g = make();
-  const tracking::StraightRoadScene scene = middle_lane_scene(25);
+  const testing::StraightRoadScene scene = middle_lane_scene(25);
   EXPECT_NEAR(g->build({kLeft, {1e6}}, scene).action.params[0], 100.0, 1e-9);
   EXPECT_NEAR(g->build({kLeft, {-3.0}}, scene).target.x, 625 / 7.4, 1e-9);
   EXPECT_THROW(g->build({kLeft, {std::numeric_limits<double>::quiet_NaN()}}, scene),
@@ -108,7 +108,7 @@ TEST(GuidanceHybridQuintic, ClampsDistanceAndRejectsNonFiniteInput) {
 
 TEST(GuidanceHybridQuintic, ALaneBeyondTheRoadEdgeMeansKeep) {
   const auto g = make();
-  tracking::StraightRoadScene scene = middle_lane_scene(20);
+  testing::StraightRoadScene scene = middle_lane_scene(20);
   scene.ego_state().y = 0.5;
   scene.refresh_lanes();
   const HighActionSpace space = g->action_space(scene);
@@ -121,7 +121,7 @@ TEST(GuidanceHybridQuintic, ALaneBeyondTheRoadEdgeMeansKeep) {
 
 TEST(GuidanceHybridQuintic, InverseRecoversTheAction) {
   const auto g = make();
-  const tracking::StraightRoadScene scene = middle_lane_scene(22);
+  const testing::StraightRoadScene scene = middle_lane_scene(22);
   for (int o : {kLeft, kKeep, kRight}) {
     const HighActionSpace space = g->action_space(scene);
     const double a = 0.5 * (space.options[o].low[0] + space.options[o].high[0]);
@@ -133,7 +133,7 @@ TEST(GuidanceHybridQuintic, InverseRecoversTheAction) {
 
 TEST(GuidanceHybridQuintic, SoftCurvatureBoundLengthensSlowLaneChanges) {
   // At 3 m/s x_min = 8 m, shorter than a quintic lane change with |kappa| <= 1/R0 needs.
-  const tracking::StraightRoadScene scene = middle_lane_scene(3);
+  const testing::StraightRoadScene scene = middle_lane_scene(3);
   EXPECT_NEAR(make("{bvp: {curvature_weight: 0}}")->build({kRight, {8.0}}, scene).target.x, 8.0,
               1e-9);
   const MotionGuidance soft = make()->build({kRight, {8.0}}, scene);
@@ -143,12 +143,12 @@ TEST(GuidanceHybridQuintic, SoftCurvatureBoundLengthensSlowLaneChanges) {
 
 TEST(GuidanceHybridQuintic, UpdateKeepsWorldFixedPointsFixed) {
   const auto g = make();
-  tracking::StraightRoadScene scene = middle_lane_scene(25, 0.02);
+  testing::StraightRoadScene scene = middle_lane_scene(25, 0.02);
   MotionGuidance m = g->build({kRight, {95.0}}, scene);
   std::vector<std::array<double, 2>> world;
   for (const PathPoint& p : m.points) {
     double x, y;
-    tracking::frame_to_world(scene, m.frame, p, &x, &y);
+    guidance::frame_to_world(scene, m.frame, p, &x, &y);
     world.push_back({x, y});
   }
 
@@ -164,7 +164,7 @@ TEST(GuidanceHybridQuintic, UpdateKeepsWorldFixedPointsFixed) {
   ASSERT_EQ(m.points.size(), 18u);
   for (std::size_t j = 0; j < m.points.size(); ++j) {
     double x, y;
-    tracking::frame_to_world(scene, m.frame, m.points[j], &x, &y);
+    guidance::frame_to_world(scene, m.frame, m.points[j], &x, &y);
     EXPECT_NEAR(x, world[j + 3][0], 1e-9);
     EXPECT_NEAR(y, world[j + 3][1], 1e-9);
     EXPECT_NEAR(m.points[j].time, 0.2 * (j + 3) - 0.5, 1e-12);
@@ -178,15 +178,15 @@ TEST(GuidanceHybridQuintic, UpdateKeepsWorldFixedPointsFixed) {
 
 TEST(GuidanceHybridQuintic, ObservedOptionBecomesKeepOnceInTheTargetLane) {
   const auto g = make();
-  tracking::StraightRoadScene scene = middle_lane_scene(25);
+  testing::StraightRoadScene scene = middle_lane_scene(25);
   MotionGuidance m = g->build({kLeft, {90.0}}, scene);
   const FrenetOrigin start = m.frame;
-  const tracking::Quintic path = tracking::solve_quintic({90.0, {}, {-4.0, 0, 0}});
+  const guidance::Quintic path = guidance::solve_quintic({90.0, {}, {-4.0, 0, 0}});
   // Drive exactly along the path, 0.1 s at a time, and watch the label.
   bool crossed = false;
   for (int step = 1; step <= 20; ++step) {
     const double x = 2.5 * step;
-    tracking::frame_to_world(scene, start, {x, path.y(x), 0, 0, 0}, &scene.ego_state().x,
+    guidance::frame_to_world(scene, start, {x, path.y(x), 0, 0, 0}, &scene.ego_state().x,
                              &scene.ego_state().y);
     scene.set_time(0.1 * step);
     scene.refresh_lanes();
@@ -200,7 +200,7 @@ TEST(GuidanceHybridQuintic, ObservedOptionBecomesKeepOnceInTheTargetLane) {
 
 TEST(GuidanceHybridQuintic, EncodesAFixedSizeNormalisedVector) {
   const auto g = make();
-  tracking::StraightRoadScene scene = middle_lane_scene(25);
+  testing::StraightRoadScene scene = middle_lane_scene(25);
   MotionGuidance m = g->build({kRight, {90.0}}, scene);
   ASSERT_EQ(g->encoding_size(), 3u + 3u + 3u * 21u);
   std::vector<float> z(g->encoding_size());

@@ -27,19 +27,19 @@ namespace {
 
 // The six boundary conditions in u-form, scaled to metres.
 struct BoundaryCost {
-  tracking::QuinticConditions c;
+  guidance::QuinticConditions c;
   double weight;
 
   template <class T>
   bool operator()(const T* a, const T* length, T* r) const {
     const T& l = length[0];
     const T zero(0.0), one(1.0);
-    r[0] = tracking::quintic_u0(a, zero) - c.start.y;
-    r[1] = tracking::quintic_u1(a, zero) - l * c.start.slope;
-    r[2] = tracking::quintic_u2(a, zero) - l * l * c.start.second;
-    r[3] = tracking::quintic_u0(a, one) - c.end.y;
-    r[4] = tracking::quintic_u1(a, one) - l * c.end.slope;
-    r[5] = tracking::quintic_u2(a, one) - l * l * c.end.second;
+    r[0] = guidance::quintic_u0(a, zero) - c.start.y;
+    r[1] = guidance::quintic_u1(a, zero) - l * c.start.slope;
+    r[2] = guidance::quintic_u2(a, zero) - l * l * c.start.second;
+    r[3] = guidance::quintic_u0(a, one) - c.end.y;
+    r[4] = guidance::quintic_u1(a, one) - l * c.end.slope;
+    r[5] = guidance::quintic_u2(a, one) - l * l * c.end.second;
     for (int i = 0; i < 6; ++i) r[i] *= weight;
     return true;
   }
@@ -62,8 +62,8 @@ template <class T>
 T curvature_excess(const T* a, const T& l, double u, double radius) {
   using std::abs;
   using std::sqrt;
-  const T slope = tracking::quintic_u1(a, T(u)) / l;
-  const T second = tracking::quintic_u2(a, T(u)) / (l * l);
+  const T slope = guidance::quintic_u1(a, T(u)) / l;
+  const T second = guidance::quintic_u2(a, T(u)) / (l * l);
   const T w = 1.0 + slope * slope;
   return abs(second / (w * sqrt(w))) - 1.0 / radius;
 }
@@ -103,7 +103,7 @@ bool curvature_feasible(const CurvatureCost& cost, const double* a, double lengt
   const double limit = length * length / cost.radius;
   bool within = true;
   for (int i = 0; i <= cost.samples; ++i) {
-    within &= std::abs(tracking::quintic_u2(a, cost.u(i))) <= limit;
+    within &= std::abs(guidance::quintic_u2(a, cost.u(i))) <= limit;
   }
   if (within) return true;
   for (int i = 0; i <= cost.samples; ++i) {
@@ -114,22 +114,22 @@ bool curvature_feasible(const CurvatureCost& cost, const double* a, double lengt
 
 }  // namespace
 
-BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
+BvpResult solve_quintic_bvp(const guidance::QuinticConditions& conditions,
                             const BvpOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("BvpOptions: " + error);
   // The closed form checks the conditions for finiteness and a positive length; it is the start
   // too unless min_length lengthens the path.
-  const tracking::Quintic closed = tracking::solve_quintic(conditions);
+  const guidance::Quintic closed = guidance::solve_quintic(conditions);
 
   const double requested = std::max(conditions.length, options.min_length);
   double length = requested;
   double a[6] = {0, 0, 0, 0, 0, 0};
   auto start_from_closed_form = [&](double at_length) {
-    tracking::QuinticConditions start = conditions;
+    guidance::QuinticConditions start = conditions;
     start.length = length = at_length;
-    const tracking::Quintic q =
-        at_length == conditions.length ? closed : tracking::solve_quintic(start);
+    const guidance::Quintic q =
+        at_length == conditions.length ? closed : guidance::solve_quintic(start);
     std::copy(q.a.begin(), q.a.end(), a);
   };
   if (options.start == BvpStart::kClosedForm) start_from_closed_form(requested);

@@ -1,7 +1,7 @@
 #pragma once
 // The path of the hybrid guidance as a boundary-value problem solved with Ceres.
 //
-// Unknowns: the six coefficients a of the quintic in u = x / L (see mthrl/tracking/quintic.hpp)
+// Unknowns: the six coefficients a of the quintic in u = x / L (see mthrl/guidance/quintic.hpp)
 // and the length L. Residuals, each an autodiff cost function:
 //   - boundary: the six conditions y, L dy/dx, L^2 d2y/dx2 at u = 0 and u = 1, in metres, times
 //     boundary_weight;
@@ -9,7 +9,7 @@
 //   - curvature (soft, only when curvature_weight > 0): at curvature_samples + 1 points
 //     u = i / curvature_samples, curvature_weight * R0 * max(0, |kappa(u)| - 1 / R0).
 // Without an active curvature residual the problem is linear with a zero-cost solution: L stays
-// the requested length and a equals the closed-form solve (tracking::solve_quintic), which the
+// the requested length and a equals the closed-form solve (guidance::solve_quintic), which the
 // tests use as the oracle. When the curvature bound from the minimum turning radius R0 is
 // violated, the solver lengthens the path instead, and the boundary conditions then hold to
 // about |curvature residual| / boundary_weight^2.
@@ -21,7 +21,7 @@
 
 #include <string>
 
-#include "mthrl/tracking/quintic.hpp"
+#include "mthrl/guidance/quintic.hpp"
 
 namespace mthrl::hybrid_quintic {
 
@@ -46,7 +46,7 @@ struct BvpOptions {
 };
 
 struct BvpResult {
-  tracking::Quintic path;
+  guidance::Quintic path;
   bool solved_by_ceres = false;
   int iterations = 0;
   double final_cost = 0;
@@ -55,7 +55,7 @@ struct BvpResult {
 // Solves the BVP for `conditions` (conditions.length is the requested L). Throws
 // std::invalid_argument for invalid options or non-finite conditions and std::runtime_error when
 // Ceres returns no usable solution.
-BvpResult solve_quintic_bvp(const tracking::QuinticConditions& conditions,
+BvpResult solve_quintic_bvp(const guidance::QuinticConditions& conditions,
                             const BvpOptions& options);
 
 }  // namespace mthrl::hybrid_quintic

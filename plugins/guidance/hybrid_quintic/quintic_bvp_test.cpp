@@ -6,14 +6,14 @@
 #include <cmath>
 #include <limits>
 
-#include "mthrl/tracking/quintic.hpp"
+#include "mthrl/guidance/quintic.hpp"
 
 namespace mthrl::hybrid_quintic {
 namespace {
 
-using tracking::Quintic;
-using tracking::QuinticConditions;
-using tracking::solve_quintic;
+using guidance::Quintic;
+using guidance::QuinticConditions;
+using guidance::solve_quintic;
 
 // Conditions that exercise every coefficient: a tilted start, a curved start and a sloped end.
 const QuinticConditions kCases[] = {

@@ -24,7 +24,7 @@ PpoOptions small() {
 }
 
 std::unique_ptr<PpoLearner> make(const PpoOptions& o, std::uint64_t seed = 7) {
-  return testing::make_policy<PpoLearner>(rl::DoubleIntegrator::policy_setup(seed), o);
+  return testing::make_policy<PpoLearner>(testing::DoubleIntegrator::policy_setup(seed), o);
 }
 
 // Doing nothing returns -31.25 averaged over the four starts (see td3_test.cpp) and the
@@ -93,7 +93,7 @@ TEST(PolicyPpo, UpdatesOnlyWhenTheRolloutIsFull) {
   o.epochs = 3;
   o.minibatches = 4;
   auto p = make(o);
-  rl::DoubleIntegrator env(1);
+  testing::DoubleIntegrator env(1);
   rl::run_training(*p, env, 99);
   EXPECT_EQ(p->update().updates, 0);
   EXPECT_EQ(p->rollout().size(), 99);
@@ -114,7 +114,7 @@ TEST(PolicyPpo, DescriptorHasTheSpecDefaultsAndReadsEveryKey) {
   EXPECT_EQ(d.string("actor.activation"), "leaky_relu");
   const auto p = testing::policy_from_config<PpoLearner>(
       describe(), "{actor: {hidden: [8]}, log_std_init: -2, rollout: 64}",
-      rl::DoubleIntegrator::policy_setup(1));
+      testing::DoubleIntegrator::policy_setup(1));
   EXPECT_EQ(p->actor().num_layers(), 2);
   EXPECT_EQ(p->actor().spec().output_activation, nn::Activation::kTanh);
   EXPECT_EQ(p->critic().num_layers(), 3);

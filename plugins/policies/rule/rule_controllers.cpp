@@ -2,8 +2,8 @@
 
 #include <array>
 
-#include "mthrl/tracking/ego_frame.hpp"
-#include "mthrl/tracking/scene_controllers.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
+#include "mthrl/driving/scene_controllers.hpp"
 
 namespace mthrl::rule {
 
@@ -11,23 +11,23 @@ ControlCommand pid_command(const DrivingScene& scene, const MotionGuidance* guid
                            const ControllerOptions& options) {
   const int lane = guidance ? guidance->target_lane : scene.ego().lane;
   const double target_speed = guidance ? guidance->target.speed : options.target_speed;
-  return {tracking::lane_following_steering(scene, lane, options.lane_follower),
+  return {driving::lane_following_steering(scene, lane, options.lane_follower),
           driving::speed_control(options.lane_follower, target_speed, scene.ego().speed)};
 }
 
 ControlCommand idm_stanley_command(const DrivingScene& scene, const MotionGuidance* guidance,
                                    const ControllerOptions& options) {
   const double acceleration =
-      tracking::idm_ego_acceleration(scene, options.target_speed, options.idm);
+      driving::idm_ego_acceleration(scene, options.target_speed, options.idm);
   if (guidance) {
-    return {tracking::stanley(*guidance, scene, options.stanley).steering, acceleration};
+    return {driving::stanley(*guidance, scene, options.stanley).steering, acceleration};
   }
   // The current lane's centreline: in the ego's frame on that lane it passes through
   // (0, -offset) along the lane, which is all Stanley needs to pick as the nearest point.
   const int lane = scene.ego().lane;
   const std::array<PathPoint, 1> centre = {PathPoint{.x = 0, .y = -scene.ego_centre_offset()}};
-  const double heading = tracking::ego_heading_in_lane(scene, lane);
-  return {tracking::stanley(centre, heading, scene.ego().speed, options.stanley).steering,
+  const double heading = guidance::ego_heading_in_lane(scene, lane);
+  return {driving::stanley(centre, heading, scene.ego().speed, options.stanley).steering,
           acceleration};
 }
 

@@ -3,7 +3,7 @@
 #include <memory>
 #include <numbers>
 
-#include "mthrl/tracking/straight_road_scene.hpp"
+#include "mthrl/testing/straight_road_scene.hpp"
 #include "rule_policy.hpp"
 #include "support/policy_testing.hpp"
 
@@ -20,8 +20,8 @@ std::unique_ptr<Policy> make(const std::string& yaml, double max_acceleration = 
 }
 
 // Ego in lane 1 (centre y = 4) of a 3-lane road, 0.5 m towards lane 2, heading 0.05 rad.
-tracking::StraightRoadScene scene_with_ego(double speed) {
-  tracking::StraightRoadScene scene(3, 4.0);
+testing::StraightRoadScene scene_with_ego(double speed) {
+  testing::StraightRoadScene scene(3, 4.0);
   scene.ego_state() = {.id = 0, .x = 10, .y = 4.5, .heading = 0.05, .speed = speed};
   scene.refresh_lanes();
   return scene;

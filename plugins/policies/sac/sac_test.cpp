@@ -20,7 +20,7 @@ SacOptions small() {
 }
 
 std::unique_ptr<SacLearner> make(const SacOptions& o, std::uint64_t seed = 7) {
-  return testing::make_policy<SacLearner>(rl::DoubleIntegrator::policy_setup(seed), o);
+  return testing::make_policy<SacLearner>(testing::DoubleIntegrator::policy_setup(seed), o);
 }
 
 // Doing nothing returns -31.25 (see td3_test.cpp); with seed 7 and 6000 steps SAC reaches -6.04.
@@ -71,7 +71,7 @@ TEST(PolicySac, ActorUpdateRaisesTheSoftValueAndLeavesTheCriticsUntouched) {
   SacOptions o = small();
   o.auto_alpha = false;
   auto p = make(o);
-  rl::DoubleIntegrator env(1);
+  testing::DoubleIntegrator env(1);
   rl::run_training(*p, env, 700);
   const rl::TaggedBatch batch = p->sample_batch();
   const std::string critics_before = testing::critic_bytes(p->critics());
@@ -86,7 +86,7 @@ TEST(PolicySac, ActorUpdateRaisesTheSoftValueAndLeavesTheCriticsUntouched) {
 
 TEST(PolicySac, AutomaticTemperatureFallsWhenTheEntropyIsHigh) {
   auto p = make(small());
-  rl::DoubleIntegrator env(1);
+  testing::DoubleIntegrator env(1);
   rl::run_training(*p, env, 600);
   const double a0 = p->alpha();
   const rl::TaggedBatch batch = p->sample_batch();
@@ -105,7 +105,7 @@ TEST(PolicySac, ResumedTrainingIsBitIdentical) {
 TEST(PolicySac, DescriptorReadsEveryKey) {
   const auto p = testing::policy_from_config<SacLearner>(
       describe(), "{actor: {hidden: [8]}, initial_alpha: 0.5}",
-      rl::DoubleIntegrator::policy_setup(1));
+      testing::DoubleIntegrator::policy_setup(1));
   EXPECT_EQ(p->actor().num_layers(), 2);
   EXPECT_EQ(p->actor().output_size(), 2);  // mean and log-std
   EXPECT_NEAR(p->alpha(), 0.5, 1e-6);

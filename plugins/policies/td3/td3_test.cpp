@@ -18,7 +18,7 @@ Td3Options small(bool ddpg = false) {
 }
 
 std::unique_ptr<Td3Learner> make(const Td3Options& o, std::uint64_t seed = 7) {
-  return testing::make_policy<Td3Learner>(rl::DoubleIntegrator::policy_setup(seed), o);
+  return testing::make_policy<Td3Learner>(testing::DoubleIntegrator::policy_setup(seed), o);
 }
 
 // Doing nothing returns -31.25 averaged over the four starts (-50, -12.5, -12.5, -50); with
@@ -142,8 +142,8 @@ TEST(PolicyTd3, ReplayRowsCarryTheirSequenceNumberAndTruncationIsNotTerminal) {
 
 TEST(PolicyTd3, ActorUpdateRaisesQAndLeavesTheCriticsUntouched) {
   auto p = make(small());
-  rl::DoubleIntegrator env(1);
-  rl::run_training(*p, env, 700);  // past warm-up: critics have some shape
+  testing::DoubleIntegrator env(1);
+  testing::run_training(*p, env, 700);  // past warm-up: critics have some shape
   const rl::TaggedBatch batch = p->sample_batch();
   auto q_of_actor = [&] {
     nn::Tape tape;
@@ -170,7 +170,7 @@ TEST(PolicyTd3, DescriptorReadsEveryKey) {
       describe(),
       "{mode: ddpg, actor: {hidden: [8], lr_final: 1e-4, lr_decay_steps: 100}, "
       "critic: {hidden: [8, 4], grad_clip: 1}}",
-      rl::DoubleIntegrator::policy_setup(1));
+      testing::DoubleIntegrator::policy_setup(1));
   EXPECT_EQ(p->critics().count(), 1);
   EXPECT_EQ(p->critics().online(0).num_layers(), 3);
   EXPECT_EQ(p->actor().num_layers(), 2);
