@@ -21,6 +21,23 @@ endif()
 target_compile_definitions(mthrl_flags INTERFACE EIGEN_MAX_ALIGN_BYTES=32 BOOST_DLL_USE_STD_FS)
 set_target_properties(mthrl_flags PROPERTIES INTERFACE_POSITION_INDEPENDENT_CODE ON)
 
+# The hash of the SDK's public headers, which every plugin's handshake carries (plugin.hpp): a
+# generated source defining mthrl::detail::kSdkHeadersHash, regenerated whenever a header changes,
+# and compiled into every binary that links mthrl_flags (each keeps a hidden copy of its own).
+file(GLOB_RECURSE mthrl_sdk_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/include/mthrl/*.hpp)
+set(mthrl_sdk_hash_source ${PROJECT_BINARY_DIR}/generated/sdk_headers_hash.cpp)
+add_custom_command(
+  OUTPUT ${mthrl_sdk_hash_source}
+  COMMAND ${CMAKE_COMMAND} -DHEADERS_DIR=${PROJECT_SOURCE_DIR}/core/include/mthrl
+          -DOUTPUT=${mthrl_sdk_hash_source} -P ${PROJECT_SOURCE_DIR}/cmake/sdk_headers_hash.cmake
+  DEPENDS ${mthrl_sdk_headers} ${PROJECT_SOURCE_DIR}/cmake/sdk_headers_hash.cmake
+  COMMENT "Hashing the SDK's public headers")
+add_library(mthrl_sdk_hash OBJECT ${mthrl_sdk_hash_source})
+target_compile_features(mthrl_sdk_hash PRIVATE cxx_std_20)
+target_compile_options(mthrl_sdk_hash PRIVATE -fvisibility=hidden)
+set_target_properties(mthrl_sdk_hash PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_sources(mthrl_flags INTERFACE $<TARGET_OBJECTS:mthrl_sdk_hash>)
+
 # mthrl_add_plugin(NAME KIND SOURCES src... [TESTS test_src...] [LIBS lib...])
 #
 # Builds lib/mthrl/plugins/mthrl_<kind>_<name>.so as a MODULE that links only libmthrl_core (plus

@@ -50,7 +50,7 @@ inline mthrl::testing::StraightRoadScene highway_scene(double speed = 25) {
 // written over `out` (its storage reused, as a runner reuses its action).
 inline void pick_action(const mthrl::HighActionSpace& space, mthrl::HighAction& out) {
   out.option = space.options.size() > 1 ? 2 : 0;
-  const mthrl::HighActionSpace::Option& bounds = space.options[out.option];
+  const mthrl::Bounds& bounds = space.options[out.option].params;
   out.params.resize(bounds.low.size());
   for (std::size_t i = 0; i < bounds.low.size(); ++i) {
     out.params[i] = 0.5 * (bounds.low[i] + bounds.high[i]);

@@ -23,7 +23,7 @@
 #include "bench_support.hpp"
 #include "mthrl/env.hpp"
 #include "mthrl/policy.hpp"
-#include "mthrl/rl/scene_consumer.hpp"
+#include "mthrl/scene_consumer.hpp"
 
 namespace {
 
@@ -34,7 +34,7 @@ void random_action(const mthrl::HighActionSpace& space, std::mt19937_64& rng,
                    mthrl::HighAction& out) {
   out.option =
       std::uniform_int_distribution<int>(0, static_cast<int>(space.options.size()) - 1)(rng);
-  const mthrl::HighActionSpace::Option& bounds = space.options[out.option];
+  const mthrl::Bounds& bounds = space.options[out.option].params;
   out.params.assign(1, std::uniform_real_distribution<double>(bounds.low[0], bounds.high[0])(rng));
 }
 

@@ -26,8 +26,8 @@ class FloorGuidance : public mthrl::Guidance {
     const double speed = scene.ego().speed;
     out.options.resize(kOptions);
     for (auto& option : out.options) {
-      option.low.assign(1, speed);
-      option.high.assign(1, 4 * speed);
+      option.params.low.assign(1, speed);
+      option.params.high.assign(1, 4 * speed);
     }
   }
 
@@ -44,9 +44,9 @@ class FloorGuidance : public mthrl::Guidance {
     }
   }
 
-  mthrl::HighAction inverse(const mthrl::MotionGuidance& g,
-                            const mthrl::DrivingScene&) const override {
-    return g.observed;
+  void inverse_into(const mthrl::MotionGuidance& g, const mthrl::DrivingScene&,
+                    mthrl::HighAction& out) const override {
+    out = g.observed;
   }
   void update(mthrl::MotionGuidance&, const mthrl::DrivingScene&) const override {}
   std::size_t encoding_size() const override { return kOptions + kValues; }

@@ -40,6 +40,12 @@ std::string handshake_mismatch(const Handshake& plugin, const Handshake& host) {
                 host.eigen_max_align_bytes)}) {
     if (!m.empty()) return m;
   }
+  if (plugin.sdk_headers_hash != host.sdk_headers_hash) {
+    return fmt::format(
+        "built against other SDK headers (header hash {:016x} in the plugin, {:016x} in the "
+        "host); rebuild the plugin against this SDK",
+        plugin.sdk_headers_hash, host.sdk_headers_hash);
+  }
   // The compiler string itself is informational: equal ABI markers and layouts are what count.
   return "";
 }

@@ -1,14 +1,18 @@
 // Out-of-line destructors: they anchor each interface's vtable and type information in
-// libmthrl_core, so the host and every plugin agree on one type identity. Also the defaults of
-// the optional virtuals.
+// libmthrl_core, so the host and every plugin agree on one type identity (and the host's
+// dynamic_cast to a capability interface finds it in objects made by a plugin). Also the defaults
+// of the optional virtuals.
 
 #include <stdexcept>
 
+#include "mthrl/bootstrap_target.hpp"
 #include "mthrl/env.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/plugin.hpp"
 #include "mthrl/policy.hpp"
 #include "mthrl/safety.hpp"
+#include "mthrl/scene_consumer.hpp"
+#include "mthrl/target_policy.hpp"
 
 namespace mthrl {
 
@@ -32,6 +36,11 @@ HighActionSpace Guidance::action_space(const DrivingScene& scene) const {
   action_space_into(scene, space);
   return space;
 }
+HighAction Guidance::inverse(const MotionGuidance& guidance, const DrivingScene& scene) const {
+  HighAction action;
+  inverse_into(guidance, scene, action);
+  return action;
+}
 MotionGuidance Guidance::build(const HighAction& action, const DrivingScene& scene) const {
   MotionGuidance guidance;
   build_into(action, scene, guidance);
@@ -43,5 +52,8 @@ void Guidance::update_and_encode(MotionGuidance& guidance, const DrivingScene& s
   encode(guidance, out);
 }
 Safety::~Safety() = default;
+SceneConsumer::~SceneConsumer() = default;
+BootstrapTarget::~BootstrapTarget() = default;
+TargetPolicy::~TargetPolicy() = default;
 
 }  // namespace mthrl

@@ -58,7 +58,7 @@ TEST(GuidanceHighway, StanleyTracksAHybridLaneChange) {
   const int start_lane = scene.ego().lane;
   const int option = start_lane + 1 < scene.lane_count() ? 2 : 0;  // right if there is a lane
   const HighActionSpace space = guidance->action_space(scene);
-  const double distance = 0.5 * (space.options[option].low[0] + space.options[option].high[0]);
+  const double distance = 0.5 * (space.options[option].params.low[0] + space.options[option].params.high[0]);
   MotionGuidance g = guidance->build({option, {distance}}, scene);
   const MotionGuidance planned = g;
   ASSERT_NE(g.target_lane, start_lane);

@@ -65,7 +65,7 @@ HighAction lane_change(const Guidance& g, const DrivingScene& scene) {
       a.option = static_cast<int>(k);
     }
   }
-  const HighActionSpace::Option& o = space.options[a.option];
+  const Bounds& o = space.options[a.option].params;
   for (std::size_t i = 0; i < o.low.size(); ++i) a.params.push_back(0.5 * (o.low[i] + o.high[i]));
   return a;
 }
@@ -123,8 +123,8 @@ TEST_P(GuidanceReuse, ActionSpaceIntoAnUsedSpaceEqualsAFreshOne) {
     ASSERT_EQ(reused.options.size(), fresh.options.size());
     for (std::size_t k = 0; k < fresh.options.size(); ++k) {
       EXPECT_EQ(reused.options[k].name, fresh.options[k].name);
-      EXPECT_EQ(reused.options[k].low, fresh.options[k].low);
-      EXPECT_EQ(reused.options[k].high, fresh.options[k].high);
+      EXPECT_EQ(reused.options[k].params.low, fresh.options[k].params.low);
+      EXPECT_EQ(reused.options[k].params.high, fresh.options[k].params.high);
     }
   }
 }
@@ -183,7 +183,9 @@ class RecordingGuidance final : public Guidance {
   mutable std::string calls;
   void action_space_into(const DrivingScene&, HighActionSpace&) const override {}
   void build_into(const HighAction&, const DrivingScene&, MotionGuidance&) const override {}
-  HighAction inverse(const MotionGuidance&, const DrivingScene&) const override { return {}; }
+  void inverse_into(const MotionGuidance&, const DrivingScene&, HighAction& out) const override {
+    out = {};
+  }
   void update(MotionGuidance&, const DrivingScene&) const override { calls += "update "; }
   std::size_t encoding_size() const override { return 1; }
   void encode(const MotionGuidance&, std::span<float> out) const override {

@@ -93,6 +93,29 @@ TEST(Registry, RejectsAnotherAbiVersion) {
                         kAbiVersion + 1, kAbiVersion));
 }
 
+TEST(Registry, RejectsAPluginBuiltAgainstOtherSdkHeaders) {
+  PluginError e = discover_error("other_headers");
+  EXPECT_EQ(e.file().filename(), "mthrl_policy_otherheaders.so");
+  const std::uint64_t host = host_handshake().sdk_headers_hash;
+  EXPECT_EQ(e.reason(), fmt::format("incompatible build: built against other SDK headers (header "
+                                    "hash {:016x} in the plugin, {:016x} in the host); rebuild "
+                                    "the plugin against this SDK",
+                                    host ^ 0x5a5a5a5a5a5a5a5aull, host));
+}
+
+TEST(Registry, HashesTheSdkHeaders) {
+  // A constant would accept every plugin: the hash is a digest, with bits set in both halves.
+  const std::uint64_t hash = host_handshake().sdk_headers_hash;
+  EXPECT_NE(hash >> 32, 0u);
+  EXPECT_NE(hash & 0xffffffffu, 0u);
+}
+
+// create<T> accepts only the four plugin interfaces.
+template <class T>
+concept Creatable = requires(const Registry& r, const Settings& s) { r.create<T>("x", s); };
+static_assert(Creatable<Env> && Creatable<Policy> && Creatable<Guidance> && Creatable<Safety>);
+static_assert(!Creatable<PluginObject> && !Creatable<int>);
+
 TEST(Registry, RejectsAWrongTypeSize) {
   PluginError e = discover_error("wrong_size");
   EXPECT_EQ(e.file().filename(), "mthrl_policy_wrongsize.so");

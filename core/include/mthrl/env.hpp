@@ -9,21 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "mthrl/bounds.hpp"
 #include "mthrl/plugin.hpp"
 #include "mthrl/scene.hpp"
 
 namespace mthrl {
 
-// A box of continuous values.
-struct Box {
-  std::vector<double> low;
-  std::vector<double> high;
-  std::size_t size() const { return low.size(); }
-};
-
 struct EnvSpec {
   std::size_t observation_size = 0;  // length of observe() / observe_normalised()
-  Box action;                        // the action step() accepts, in physical units
+  Bounds action;                     // the action step() accepts, in physical units
   std::vector<std::string> action_names;
   double control_period = 0.1;  // seconds of simulated time per step()
   double max_episode_time = 0;  // truncation horizon [s]

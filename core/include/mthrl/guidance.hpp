@@ -32,26 +32,28 @@
 #include <string>
 #include <vector>
 
+#include "mthrl/bounds.hpp"
 #include "mthrl/plugin.hpp"
 #include "mthrl/scene.hpp"
 
 namespace mthrl {
 
-// A hybrid high-level action: option k and the parameters of option k.
+// A hybrid high-level action: option k and the parameters of option k only (its block of a
+// policy's parameter vector, ParamLayout::slice).
 struct HighAction {
   int option = 0;
   std::vector<double> params;
 };
 
-// The high-level action space at the current state: per option, its name and the bounds of its
-// parameters (low[i] <= params[i] <= high[i]; equal bounds mean the parameter is fixed there).
-// The number of options and of parameters per option never depends on the state, only the bounds
-// do, so a network's output layout is fixed.
+// The high-level action space at the current state (Eq. 17): per option, its name and the bounds
+// of its parameters (equal bounds mean the parameter is fixed there). The number of options and
+// of parameters per option never depends on the state, only the bounds do, so a network's output
+// layout is fixed (ParamLayout, param_layout.hpp) and a runner maps a policy's normalised
+// parameters onto these bounds per state (Bounds::from_unit).
 struct HighActionSpace {
   struct Option {
     std::string name;
-    std::vector<double> low;
-    std::vector<double> high;
+    Bounds params;
   };
   std::vector<Option> options;
 };
@@ -97,8 +99,13 @@ class MTHRL_API Guidance : public PluginObject {
   HighActionSpace action_space(const DrivingScene& scene) const;
   MotionGuidance build(const HighAction& action, const DrivingScene& scene) const;
   // Psi^-1: the action that `guidance` represents from the ego's current position (for safety
-  // correction and relabelling). `guidance` must be up to date (update()d to this scene).
-  virtual HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const = 0;
+  // correction and relabelling), written over `out`, reusing its storage. `guidance` must be up to
+  // date (update()d to this scene). `out` may be guidance.observed itself, so an implementation
+  // must not read guidance.observed.
+  virtual void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
+                            HighAction& out) const = 0;
+  // inverse_into() into a fresh HighAction.
+  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const;
   // Re-expresses the remaining points in the ego's current frame and relabels
   // `guidance.observed` (Eq. 5).
   virtual void update(MotionGuidance& guidance, const DrivingScene& scene) const = 0;

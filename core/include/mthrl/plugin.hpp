@@ -13,7 +13,10 @@
 //   - the compiler's C++ ABI (__GXX_ABI_VERSION, the std::string ABI) and name;
 //   - EIGEN_MAX_ALIGN_BYTES;
 //   - sizeof/alignof of the types that cross the boundary (std::string, std::vector, Settings,
-//   ...).
+//   ...);
+//   - a hash of the SDK's public headers (core/include/mthrl), computed at build time: a plugin
+//     built against other headers (older rl/ classes, say) is refused even when the layouts
+//     above happen to agree.
 // All are evaluated inside the plugin's translation unit by the macro, so they describe how the
 // plugin was really compiled.
 
@@ -33,8 +36,10 @@ namespace mthrl {
 
 // Bumped whenever anything a plugin sees changes layout or meaning. 2: Env gained
 // save_state/load_state (new virtual functions change its vtable). 3: Guidance builds into the
-// caller's objects (action_space_into, build_into) and gained update_and_encode.
-inline constexpr std::uint32_t kAbiVersion = 3;
+// caller's objects (action_space_into, build_into) and gained update_and_encode. 4: one Bounds
+// type (EnvSpec::action, HighActionSpace::Option::params), Guidance::inverse_into, the capability
+// interfaces beside policy.hpp, and the handshake's SDK header hash.
+inline constexpr std::uint32_t kAbiVersion = 4;
 inline constexpr std::uint32_t kHandshakeMagic = 0x4d54484c;  // "MTHL"
 
 enum class PluginKind : std::uint32_t { kEnv = 0, kPolicy = 1, kGuidance = 2, kSafety = 3 };
@@ -79,7 +84,14 @@ struct TypeLayout {
 
 inline constexpr int kLayoutCount = 6;
 
-// Frozen layout: never reorder or change these fields, only append after `layouts` in a new ABI.
+namespace detail {
+// The hash of the SDK's public headers this binary was compiled against; defined in a source
+// generated at build time (cmake/sdk_headers_hash.cmake) that every binary links a hidden copy of.
+extern const std::uint64_t kSdkHeadersHash;
+}  // namespace detail
+
+// Frozen layout: never reorder or change these fields, only append after `layouts` in a new ABI
+// (the host reads the appended fields only once abi_version matches).
 struct Handshake {
   std::uint32_t magic;
   std::uint32_t abi_version;
@@ -88,6 +100,7 @@ struct Handshake {
   std::uint32_t eigen_max_align_bytes;
   const char* compiler;
   TypeLayout layouts[kLayoutCount];
+  std::uint64_t sdk_headers_hash;  // since ABI 4
 };
 
 struct PluginEntry {
@@ -105,11 +118,14 @@ struct PluginEntry {
 #define MTHRL_HANDSHAKE                                                                        \
   ::mthrl::Handshake {                                                                         \
     ::mthrl::kHandshakeMagic, ::mthrl::kAbiVersion, __GXX_ABI_VERSION, _GLIBCXX_USE_CXX11_ABI, \
-        EIGEN_MAX_ALIGN_BYTES, "GCC " __VERSION__, {                                           \
-      MTHRL_LAYOUT(std::string), MTHRL_LAYOUT(std::vector<double>),                            \
-          MTHRL_LAYOUT(std::function<void()>), MTHRL_LAYOUT(::mthrl::Settings),                \
-          MTHRL_LAYOUT(::mthrl::PluginDescriptor), MTHRL_LAYOUT(Eigen::Vector4d)               \
-    }                                                                                          \
+        EIGEN_MAX_ALIGN_BYTES, "GCC " __VERSION__,                                             \
+        {MTHRL_LAYOUT(std::string),                                                            \
+         MTHRL_LAYOUT(std::vector<double>),                                                    \
+         MTHRL_LAYOUT(std::function<void()>),                                                  \
+         MTHRL_LAYOUT(::mthrl::Settings),                                                      \
+         MTHRL_LAYOUT(::mthrl::PluginDescriptor),                                              \
+         MTHRL_LAYOUT(Eigen::Vector4d)},                                                       \
+        ::mthrl::detail::kSdkHeadersHash                                                       \
   }
 
 // The host's handshake, compiled into libmthrl_core with the shared flags.

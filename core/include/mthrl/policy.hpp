@@ -18,8 +18,14 @@
 //   - discrete (DQN, discrete guidance): `option`, and `q_values` for every option;
 //   - continuous (TD3, PPO, SAC, rule controllers): `continuous`, in physical units;
 //   - hybrid (P-AC): `option`, `params` = the parameters of ALL options (K blocks, one per
-//     option, laid out as in PolicySetup::option_params), and `q_values` for every option: the
-//     safety correction compares them.
+//     option, laid out by ParamLayout::of(PolicySetup::option_params), param_layout.hpp), and
+//     `q_values` for every option, and `mean_params`, the parameters of every option without
+//     exploration noise: the safety correction (Eq. 8-9) compares the options by them.
+//
+// Capabilities beyond these calls, which a runner or a safety module finds by dynamic_cast, are
+// declared beside this header: SceneConsumer (scene_consumer.hpp: acts on the scene and the
+// guidance), BootstrapTarget (bootstrap_target.hpp: a replaceable critic target) and
+// TargetPolicy (target_policy.hpp: decisions of the target networks).
 
 #include <cstdint>
 #include <functional>
@@ -28,6 +34,8 @@
 #include <string>
 #include <vector>
 
+#include "mthrl/bounds.hpp"
+#include "mthrl/param_layout.hpp"
 #include "mthrl/plugin.hpp"
 
 namespace mthrl {
@@ -37,19 +45,13 @@ enum class ActMode {
   kGreedy,   // evaluation: deterministic
 };
 
-// Bounds of a vector of continuous values (low[i] <= x[i] <= high[i]).
-struct Bounds {
-  std::vector<double> low;
-  std::vector<double> high;
-  std::size_t size() const { return low.size(); }
-};
-
 // What a policy acts on and outputs, given by the runner before use.
 struct PolicySetup {
   std::size_t observation_size = 0;
   // Discrete options (0: no discrete part).
   int options = 0;
-  // Hybrid actions: the parameter bounds of each option (size == options); empty otherwise.
+  // Hybrid actions: the parameter bounds of each option (size == options); empty otherwise. Their
+  // sizes give the ParamLayout of PolicyOutput::params.
   std::vector<Bounds> option_params{};
   // Continuous actions: their bounds; empty for purely discrete or hybrid policies.
   Bounds continuous{};
@@ -57,16 +59,18 @@ struct PolicySetup {
 };
 
 struct PolicyOutput {
-  int option = -1;                   // -1 when there is no discrete part
-  std::vector<double> params{};      // hybrid: parameters of all options, concatenated
-  std::vector<double> continuous{};  // continuous actions, physical units
-  std::vector<double> q_values{};    // one per option where the policy has them
+  int option = -1;                    // -1 when there is no discrete part
+  std::vector<double> params{};       // hybrid: parameters of all options (ParamLayout)
+  std::vector<double> mean_params{};  // hybrid: the same without exploration noise (mu^h(s))
+  std::vector<double> continuous{};   // continuous actions, physical units
+  std::vector<double> q_values{};     // one per option where the policy has them
 
   // Makes this a continuous-only output of n values (no option, parameters or Q values) and
   // returns those values for the policy to fill in.
   std::span<double> continuous_only(std::size_t n) {
     option = -1;
     params.clear();
+    mean_params.clear();
     q_values.clear();
     continuous.resize(n);
     return continuous;

@@ -17,6 +17,7 @@
 // By default libraries are also pinned for the whole process (Lifetime::kPinned); kRefCounted
 // lets the last reference unload a library, which tests use to prove that objects hold theirs.
 
+#include <concepts>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -42,6 +43,17 @@ class MTHRL_API PluginError : public std::runtime_error {
 };
 
 class LoadedPlugin;  // a library and its descriptor (registry.cpp)
+
+class Env;
+class Policy;
+class Guidance;
+class Safety;
+
+// The interfaces a plugin can make: Env, Policy, Guidance or Safety (registry_inl.hpp maps each
+// to its PluginKind).
+template <class T>
+concept PluginInterface = std::same_as<T, Env> || std::same_as<T, Policy> ||
+    std::same_as<T, Guidance> || std::same_as<T, Safety>;
 
 // What the registry knows of one plugin.
 struct PluginInfo {
@@ -85,10 +97,9 @@ class MTHRL_API Registry {
   // The plugin (of any kind) that contributes host command `command`, or nullptr.
   const PluginInfo* find_command(const std::string& command) const;
 
-  // Makes an object of plugin `name`. T is Env, Policy, Guidance or Safety. The factory's
-  // exceptions propagate (ConfigError for bad settings); any other failure is reported as
-  // PluginError naming the file.
-  template <class T>
+  // Makes an object of plugin `name` of T's kind. The factory's exceptions propagate
+  // (ConfigError for bad settings); any other failure is reported as PluginError naming the file.
+  template <PluginInterface T>
   std::shared_ptr<T> create(const std::string& name, const Settings& settings) const;
 
  private:
@@ -98,8 +109,8 @@ class MTHRL_API Registry {
   std::map<std::string, std::shared_ptr<LoadedPlugin>> by_key_;  // "<kind>/<name>"
 };
 
-// The interface type that each PluginKind makes.
-template <class T>
+// The PluginKind that makes T.
+template <PluginInterface T>
 constexpr PluginKind kind_of();
 
 }  // namespace mthrl

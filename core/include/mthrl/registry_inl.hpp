@@ -10,15 +10,15 @@
 
 namespace mthrl {
 
-template <class T>
+template <PluginInterface T>
 constexpr PluginKind kind_of() {
-  if constexpr (std::is_same_v<T, Env>) return PluginKind::kEnv;
-  if constexpr (std::is_same_v<T, Policy>) return PluginKind::kPolicy;
-  if constexpr (std::is_same_v<T, Guidance>) return PluginKind::kGuidance;
-  if constexpr (std::is_same_v<T, Safety>) return PluginKind::kSafety;
+  if constexpr (std::same_as<T, Env>) return PluginKind::kEnv;
+  if constexpr (std::same_as<T, Policy>) return PluginKind::kPolicy;
+  if constexpr (std::same_as<T, Guidance>) return PluginKind::kGuidance;
+  if constexpr (std::same_as<T, Safety>) return PluginKind::kSafety;
 }
 
-template <class T>
+template <PluginInterface T>
 std::shared_ptr<T> Registry::create(const std::string& name, const Settings& settings) const {
   std::shared_ptr<PluginObject> object = create_object(kind_of<T>(), name, settings);
   std::shared_ptr<T> typed = std::dynamic_pointer_cast<T>(object);

@@ -2,6 +2,7 @@
 
 #include "mthrl/io/atomic_file.hpp"
 #include "mthrl/registry.hpp"
+#include "mthrl/runner/runner_options.hpp"
 
 namespace mthrl {
 namespace {
@@ -35,6 +36,13 @@ void put(ConfigNode& section, const std::string& name, ConfigNode value) {
   node->set(name.substr(start), std::move(value), kResolved);
 }
 
+// The keys of one section, in declaration order.
+void put_keys(ConfigNode& node, const std::vector<KeySpec>& keys, const Settings& settings) {
+  for (const auto& key : keys) {
+    put(node, key.name(), value_node(key, settings.values().at(key.name())));
+  }
+}
+
 }  // namespace
 
 ConfigNode resolved_config(const ExperimentConfig& config, const Registry& registry) {
@@ -43,11 +51,12 @@ ConfigNode resolved_config(const ExperimentConfig& config, const Registry& regis
     const PluginDescriptor& d = *registry.find(section.kind, section.plugin).descriptor;
     ConfigNode node = ConfigNode::map(kResolved);
     node.set("plugin", ConfigNode::scalar(section.plugin, kResolved), kResolved);
-    for (const auto& key : d.keys) {
-      put(node, key.name(), value_node(key, section.settings.values().at(key.name())));
-    }
+    put_keys(node, d.keys, section.settings);
     root.set(section.section, std::move(node), kResolved);
   }
+  ConfigNode runner = ConfigNode::map(kResolved);
+  put_keys(runner, runner::runner_keys(), config.runner);
+  root.set("runner", std::move(runner), kResolved);
   return root;
 }
 

@@ -12,6 +12,7 @@
 #include "mthrl/config/error.hpp"
 #include "mthrl/config/suggest.hpp"
 #include "mthrl/registry.hpp"
+#include "mthrl/runner/runner_options.hpp"
 
 namespace mthrl {
 namespace {
@@ -113,12 +114,14 @@ Value parse_value(const KeySpec& spec, const ConfigNode& node, const std::string
 // --- Walking a section: nested maps become dotted key names ---
 
 struct Walk {
-  const PluginDescriptor& descriptor;
+  const std::vector<KeySpec>& keys;
+  std::string owner;               // "env plugin 'highway'", "the runner"
+  bool skips_plugin = true;        // a plugin section's `plugin:` names it, it is no key
   std::vector<std::string> names;  // every declared key
   Settings& settings;
 
   const KeySpec* spec_of(const std::string& name) const {
-    for (const auto& key : descriptor.keys) {
+    for (const auto& key : keys) {
       if (key.name() == name) return &key;
     }
     return nullptr;
@@ -132,7 +135,7 @@ struct Walk {
 
   void visit(const ConfigNode& map, const std::string& prefix) {
     for (const auto& [key, value] : map.entries()) {
-      if (prefix.empty() && key == "plugin") continue;
+      if (prefix.empty() && key == "plugin" && skips_plugin) continue;
       const std::string name = prefix.empty() ? key : prefix + "." + key;
       const std::string path = settings.path(name);
       if (const KeySpec* spec = spec_of(name)) {
@@ -146,8 +149,7 @@ struct Walk {
       } else {
         throw ConfigError(
             map.key_where(key), path,
-            fmt::format("unknown key for {} plugin '{}'{}", to_string(descriptor.kind),
-                        descriptor.name, suggestion(key, level_names(prefix))));
+            fmt::format("unknown key for {}{}", owner, suggestion(key, level_names(prefix))));
       }
     }
   }
@@ -190,16 +192,18 @@ const std::vector<SectionRule>& section_rules() {
   return rules;
 }
 
-Settings validate_section(const ConfigNode& node, const std::string& section,
-                          const PluginDescriptor& descriptor) {
+namespace {
+
+Settings validate_keys(const ConfigNode& node, const std::string& section,
+                       const std::vector<KeySpec>& keys, std::string owner, bool skips_plugin) {
   Settings settings(section);
   if (!node.is_map() && node.kind() != ConfigNode::Kind::kNull) {
     type_error(node, section, "a map of settings");
   }
-  Walk walk{descriptor, {}, settings};
-  for (const auto& key : descriptor.keys) walk.names.push_back(key.name());
+  Walk walk{keys, std::move(owner), skips_plugin, {}, settings};
+  for (const auto& key : keys) walk.names.push_back(key.name());
   if (node.is_map()) walk.visit(node, "");
-  for (const auto& key : descriptor.keys) {
+  for (const auto& key : keys) {
     if (!settings.is_set(key.name())) {
       settings.put(key.name(), key.default_value(), node.where(), false);
     }
@@ -207,9 +211,25 @@ Settings validate_section(const ConfigNode& node, const std::string& section,
   return settings;
 }
 
+}  // namespace
+
+Settings validate_section(const ConfigNode& node, const std::string& section,
+                          const PluginDescriptor& descriptor) {
+  return validate_keys(node, section, descriptor.keys,
+                       fmt::format("{} plugin '{}'", to_string(descriptor.kind), descriptor.name),
+                       true);
+}
+
+Settings validate_runner_section(const ConfigNode* node) {
+  static const std::vector<KeySpec> keys = runner::runner_keys();
+  const ConfigNode empty = ConfigNode::map(SourceLocation{"<defaults>", 0, 0});
+  return validate_keys(node != nullptr ? *node : empty, "runner", keys, "the runner", false);
+}
+
 ExperimentConfig validate_experiment(const ConfigNode& root, const Registry& registry) {
   std::vector<std::string> section_names;
   for (const auto& rule : section_rules()) section_names.push_back(rule.name);
+  section_names.push_back("runner");
   for (const auto& [key, value] : root.entries()) {
     bool known = std::find(section_names.begin(), section_names.end(), key) != section_names.end();
     if (!known) {
@@ -219,6 +239,7 @@ ExperimentConfig validate_experiment(const ConfigNode& root, const Registry& reg
   }
 
   ExperimentConfig config;
+  config.runner = validate_runner_section(root.find("runner"));
   for (const auto& rule : section_rules()) {
     const ConfigNode* section = root.find(rule.name);
     if (section == nullptr) continue;

@@ -23,13 +23,6 @@ void PathGuidanceBase::update_and_encode(MotionGuidance& guidance, const Driving
   encoder_.encode_head(guidance, out);
 }
 
-HighAction PathGuidanceBase::inverse(const MotionGuidance& guidance,
-                                     const DrivingScene& scene) const {
-  HighAction action;
-  inverse_into(guidance, scene, action);
-  return action;
-}
-
 std::size_t PathGuidanceBase::encoding_size() const { return encoder_.size(); }
 
 void PathGuidanceBase::encode(const MotionGuidance& guidance, std::span<float> out) const {

@@ -54,6 +54,23 @@ void OffPolicyActorCritic::act(std::span<const float> observation, ActMode mode,
   scaling_.to_physical(unit_, out.continuous_only(action_size_));
 }
 
+void OffPolicyActorCritic::target_decide(const nn::Matrix& observations, TargetDecisions& out) {
+  require_setup("target_decide");
+  decide_tape_.clear();
+  target_actions(decide_tape_, observations, decide_action_);
+  critics_->target_min(decide_tape_, observations, decide_action_, out.value);
+  const Eigen::Index rows = observations.rows();
+  out.option.assign(static_cast<std::size_t>(rows), -1);
+  out.params.resize(rows, action_size_);
+  decide_physical_.resize(static_cast<std::size_t>(action_size_));
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    scaling_.to_physical(std::span<const float>(decide_action_.row(r).data(), action_size_),
+                         decide_physical_);
+    for (int i = 0; i < action_size_; ++i)
+      out.params(r, i) = static_cast<float>(decide_physical_[i]);
+  }
+}
+
 void OffPolicyActorCritic::observe(const Transition& t) {
   require_setup("observe");
   scaling_.to_unit(t.action.continuous, unit_);

@@ -13,10 +13,9 @@ list(APPEND MTHRL_RL_SOURCES
      src/rl/state_io.cpp
      src/rl/target_sync.cpp
      src/rl/train_cadence.cpp)
-# Policy-side interfaces and helpers of the td3/ppo/sac/rule plugins.
-list(APPEND MTHRL_RL_SOURCES src/rl/scene_consumer.cpp)
-list(APPEND MTHRL_RL_SOURCES src/rl/action_scaling.cpp src/rl/bootstrap_hook.cpp
-     src/rl/critic_ensemble.cpp src/rl/tagged_replay.cpp)
+# Helpers of the td3/ppo/sac plugins.
+list(APPEND MTHRL_RL_SOURCES src/rl/action_scaling.cpp src/rl/critic_ensemble.cpp
+     src/rl/tagged_replay.cpp)
 # The base of the off-policy actor-critic learners (td3, sac) and their shared options.
 list(APPEND MTHRL_RL_SOURCES src/rl/actor_critic_options.cpp src/rl/off_policy_actor_critic.cpp)
 # Rollout storage with GAE of the ppo plugin.

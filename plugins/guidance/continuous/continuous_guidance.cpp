@@ -53,8 +53,8 @@ void ContinuousGuidance::action_space_into(const DrivingScene& scene, HighAction
   out.options.resize(1);
   HighActionSpace::Option& option = out.options[0];
   option.name = "target";
-  option.low.assign({b.x.low, b.y_low});
-  option.high.assign({b.x.high, b.y_high});
+  option.params.low.assign({b.x.low, b.y_low});
+  option.params.high.assign({b.x.high, b.y_high});
 }
 
 void ContinuousGuidance::build_into(const HighAction& action, const DrivingScene& scene,

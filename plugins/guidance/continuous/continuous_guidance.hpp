@@ -27,10 +27,11 @@ class ContinuousGuidance final : public guidance::PathGuidanceBase {
   void build_into(const HighAction& action, const DrivingScene& scene,
                   MotionGuidance& out) const override;
 
- private:
-  // inverse(): (0, (max(0, target.x), target.y)) in the current frame.
+  // Psi^-1: (0, (max(0, target.x), target.y)) in the current frame.
   void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
                     HighAction& out) const override;
+
+ private:
   Options options_;
 };
 

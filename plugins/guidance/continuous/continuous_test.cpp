@@ -34,15 +34,15 @@ TEST(GuidanceContinuous, BoundsDependOnSpeedAndLanePosition) {
     const HighActionSpace space = g->action_space(scene_at(4.5, v));
     ASSERT_EQ(space.options.size(), 1u);
     const double low = std::max({5.0, 8.0, v * v / 7.4});
-    EXPECT_NEAR(space.options[0].low[0], low, 1e-12);
-    EXPECT_NEAR(space.options[0].high[0], std::max(low, 4 * v), 1e-12);
-    EXPECT_NEAR(space.options[0].low[1], -4.5, 1e-12);
-    EXPECT_NEAR(space.options[0].high[1], 3.5, 1e-12);
+    EXPECT_NEAR(space.options[0].params.low[0], low, 1e-12);
+    EXPECT_NEAR(space.options[0].params.high[0], std::max(low, 4 * v), 1e-12);
+    EXPECT_NEAR(space.options[0].params.low[1], -4.5, 1e-12);
+    EXPECT_NEAR(space.options[0].params.high[1], 3.5, 1e-12);
   }
   // Lane 0: nothing to the left.
   const HighActionSpace edge = g->action_space(scene_at(0.0, 20));
-  EXPECT_NEAR(edge.options[0].low[1], 0.0, 1e-12);
-  EXPECT_NEAR(edge.options[0].high[1], 4.0, 1e-12);
+  EXPECT_NEAR(edge.options[0].params.low[1], 0.0, 1e-12);
+  EXPECT_NEAR(edge.options[0].params.high[1], 4.0, 1e-12);
 }
 
 TEST(GuidanceContinuous, BuildsAQuinticToTheTargetPoint) {

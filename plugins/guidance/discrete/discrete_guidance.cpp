@@ -47,8 +47,8 @@ void DiscreteGuidance::action_space_into(const DrivingScene&, HighActionSpace& o
   out.options.resize(names_.size());
   for (std::size_t k = 0; k < names_.size(); ++k) {
     out.options[k].name = names_[k];
-    out.options[k].low.clear();
-    out.options[k].high.clear();
+    out.options[k].params.low.clear();
+    out.options[k].params.high.clear();
   }
 }
 

@@ -37,11 +37,12 @@ class DiscreteGuidance final : public guidance::PathGuidanceBase {
   void build_into(const HighAction& action, const DrivingScene& scene,
                   MotionGuidance& out) const override;
 
- private:
-  // inverse(): the lateral option from the ego's lane to the target lane; the speed option from
+  // Psi^-1: the lateral option from the ego's lane to the target lane; the speed option from
   // the level nearest the ego's speed to the target level (keep once the ego has reached it).
   void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
                     HighAction& out) const override;
+
+ private:
   int speed_count() const { return options_.speed_options ? 3 : 1; }
   int nearest_level(double speed) const;
   Options options_;

@@ -33,7 +33,7 @@ TEST(GuidanceDiscrete, DeclaresThreeOrNineParameterlessOptions) {
   ASSERT_EQ(lanes.options.size(), 3u);
   EXPECT_EQ(lanes.options[kLeft].name, "left");
   EXPECT_EQ(lanes.options[kRight].name, "right");
-  EXPECT_TRUE(lanes.options[kKeep].low.empty());
+  EXPECT_TRUE(lanes.options[kKeep].params.low.empty());
   const HighActionSpace both = make("{speed_options: true}")->action_space(scene_at(4, 25));
   ASSERT_EQ(both.options.size(), 9u);
   EXPECT_EQ(both.options[kRight * 3 + kFaster].name, "right/faster");

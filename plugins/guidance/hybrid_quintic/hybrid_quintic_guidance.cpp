@@ -42,8 +42,8 @@ void HybridQuinticGuidance::action_space_into(const DrivingScene& scene,
     const guidance::DistanceInterval d = option_target(scene, origin, o, options_.bounds).distance;
     HighActionSpace::Option& option = out.options[o];
     option.name = guidance::lane_option_name(o);
-    option.low.assign(1, d.low);
-    option.high.assign(1, d.high);
+    option.params.low.assign(1, d.low);
+    option.params.high.assign(1, d.high);
   }
 }
 

@@ -29,10 +29,11 @@ class HybridQuinticGuidance final : public guidance::PathGuidanceBase {
   void build_into(const HighAction& action, const DrivingScene& scene,
                   MotionGuidance& out) const override;
 
- private:
-  // inverse(): (lane option from the ego's lane to the target lane, max(0, target.x)).
+  // Psi^-1: (lane option from the ego's lane to the target lane, max(0, target.x)).
   void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
                     HighAction& out) const override;
+
+ private:
   Options options_;
 };
 

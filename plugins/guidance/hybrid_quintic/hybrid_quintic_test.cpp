@@ -45,22 +45,22 @@ TEST(GuidanceHybridQuintic, BoundsFollowThePrototypeAsFunctionsOfSpeed) {
     EXPECT_EQ(space.options[kLeft].name, "left");
     for (int o : {kLeft, kRight}) {
       const double low = expected_low(4.0, v);
-      EXPECT_NEAR(space.options[o].low[0], low, 1e-12) << "v " << v;
-      EXPECT_NEAR(space.options[o].high[0], std::max(low, 4.0 * v), 1e-12) << "v " << v;
+      EXPECT_NEAR(space.options[o].params.low[0], low, 1e-12) << "v " << v;
+      EXPECT_NEAR(space.options[o].params.high[0], std::max(low, 4.0 * v), 1e-12) << "v " << v;
     }
-    EXPECT_NEAR(space.options[kKeep].low[0], expected_low(0.0, v), 1e-12);
-    EXPECT_NEAR(space.options[kKeep].high[0], expected_low(0.0, v), 1e-12);
+    EXPECT_NEAR(space.options[kKeep].params.low[0], expected_low(0.0, v), 1e-12);
+    EXPECT_NEAR(space.options[kKeep].params.high[0], expected_low(0.0, v), 1e-12);
   }
   // At 25 m/s: braking distance 84.5 m, lane change up to 100 m.
   const HighActionSpace fast = g->action_space(middle_lane_scene(25));
-  EXPECT_NEAR(fast.options[kRight].low[0], 625 / 7.4, 1e-12);
-  EXPECT_NEAR(fast.options[kRight].high[0], 100.0, 1e-12);
+  EXPECT_NEAR(fast.options[kRight].params.low[0], 625 / 7.4, 1e-12);
+  EXPECT_NEAR(fast.options[kRight].params.high[0], 100.0, 1e-12);
 }
 
 TEST(GuidanceHybridQuintic, BoundsFollowConfiguredValues) {
   const auto g = make("{bounds: {braking: 5.0, floor: 2.0}}");
   const HighActionSpace space = g->action_space(middle_lane_scene(20));
-  EXPECT_NEAR(space.options[kKeep].low[0], 40.0, 1e-12);
+  EXPECT_NEAR(space.options[kKeep].params.low[0], 40.0, 1e-12);
 }
 
 TEST(GuidanceHybridQuintic, BuildsTheQuinticPathToTheTargetLaneCentre) {
@@ -112,7 +112,7 @@ TEST(GuidanceHybridQuintic, ALaneBeyondTheRoadEdgeMeansKeep) {
   scene.ego_state().y = 0.5;
   scene.refresh_lanes();
   const HighActionSpace space = g->action_space(scene);
-  EXPECT_EQ(space.options[kLeft].low, space.options[kKeep].low);
+  EXPECT_EQ(space.options[kLeft].params.low, space.options[kKeep].params.low);
   const MotionGuidance m = g->build({kLeft, {60.0}}, scene);
   EXPECT_EQ(m.target_lane, 0);
   EXPECT_EQ(m.action.option, kKeep);
@@ -124,7 +124,7 @@ TEST(GuidanceHybridQuintic, InverseRecoversTheAction) {
   const testing::StraightRoadScene scene = middle_lane_scene(22);
   for (int o : {kLeft, kKeep, kRight}) {
     const HighActionSpace space = g->action_space(scene);
-    const double a = 0.5 * (space.options[o].low[0] + space.options[o].high[0]);
+    const double a = 0.5 * (space.options[o].params.low[0] + space.options[o].params.high[0]);
     const HighAction back = g->inverse(g->build({o, {a}}, scene), scene);
     EXPECT_EQ(back.option, o);
     EXPECT_NEAR(back.params[0], a, 1e-9);

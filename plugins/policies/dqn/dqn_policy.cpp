@@ -39,7 +39,23 @@ void DqnPolicy::act(std::span<const float> observation, ActMode mode, PolicyOutp
   out.option = mode == ActMode::kExplore ? rl::epsilon_greedy(out.q_values, epsilon, explore_)
                                          : rl::argmax(out.q_values);
   out.params.clear();
+  out.mean_params.clear();
   out.continuous.clear();
+}
+
+void DqnPolicy::target_decide(const nn::Matrix& observations, TargetDecisions& out) {
+  require_setup("target_decide");
+  decide_tape_.clear();
+  const nn::Matrix& q = q_target_->forward(decide_tape_.input(observations)).value();
+  const Eigen::Index rows = observations.rows();
+  out.option.resize(static_cast<std::size_t>(rows));
+  out.value.resize(rows, 1);
+  out.params.resize(rows, 0);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    Eigen::Index best = 0;
+    out.value(r, 0) = q.row(r).maxCoeff(&best);
+    out.option[static_cast<std::size_t>(r)] = static_cast<int>(best);
+  }
 }
 
 void DqnPolicy::observe(const Transition& t) {

@@ -8,6 +8,7 @@
 #include "mthrl/nn/nn.hpp"
 #include "mthrl/policy.hpp"
 #include "mthrl/rl/rl.hpp"
+#include "mthrl/target_policy.hpp"
 #include "q_network.hpp"
 
 namespace mthrl::dqn {
@@ -30,7 +31,7 @@ struct Options {
 
 const PluginDescriptor& describe();
 
-class DqnPolicy : public Policy {
+class DqnPolicy : public Policy, public TargetPolicy {
  public:
   explicit DqnPolicy(Options options) : options_(std::move(options)) {}
 
@@ -41,6 +42,8 @@ class DqnPolicy : public Policy {
   bool learns() const override { return true; }
   void save_state(std::ostream& out) const override;
   void load_state(std::istream& in) override;
+  // The target network's greedy option argmax_k Q_target(s, k) and its value.
+  void target_decide(const nn::Matrix& observations, TargetDecisions& out) override;
 
   // y = r + gamma^steps (1 - d) Q_target(s', argmax_k Q(s', k))   (double_q; else max_k Q_target)
   void compute_targets(const rl::ReplayBatch& batch, nn::Matrix& targets);
@@ -63,7 +66,7 @@ class DqnPolicy : public Policy {
   std::int64_t updates_ = 0;
 
   // Scratch, kept across calls so that steady-state acting and training do not allocate.
-  nn::Tape act_tape_, target_tape_, train_tape_;
+  nn::Tape act_tape_, target_tape_, train_tape_, decide_tape_;
   nn::Matrix act_input_, next_value_, discount_, targets_;
   nn::Indices next_option_;
   rl::ReplayBatch batch_;

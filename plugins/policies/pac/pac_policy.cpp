@@ -80,7 +80,27 @@ void PacPolicy::act(std::span<const float> observation, ActMode mode, PolicyOutp
   }
   normalised_.assign(noisy_.begin(), noisy_.end());
   space_.to_physical(normalised_, out.params);
+  space_.to_physical(std::span<const float>(x.value().data(), space_.size()), out.mean_params);
   out.continuous.clear();
+}
+
+void PacPolicy::target_decide(const nn::Matrix& observations, TargetDecisions& out) {
+  require_setup("target_decide");
+  decide_tape_.clear();
+  const nn::Var s = decide_tape_.input(observations);
+  const nn::Var x = bounded_actor(*actor_target_, s);
+  const nn::Matrix& q = hybrid_->q_values(*critic_target_, s, x).value();
+  const Eigen::Index rows = observations.rows();
+  out.option.resize(static_cast<std::size_t>(rows));
+  out.value.resize(rows, 1);
+  out.params.resize(rows, space_.size());
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    Eigen::Index best = 0;
+    out.value(r, 0) = q.row(r).maxCoeff(&best);
+    out.option[static_cast<std::size_t>(r)] = static_cast<int>(best);
+    space_.to_physical(std::span<const float>(x.value().row(r).data(), space_.size()), noisy_);
+    for (int i = 0; i < space_.size(); ++i) out.params(r, i) = static_cast<float>(noisy_[i]);
+  }
 }
 
 void PacPolicy::observe(const Transition& t) {

@@ -9,6 +9,7 @@
 #include "mthrl/nn/nn.hpp"
 #include "mthrl/policy.hpp"
 #include "mthrl/rl/rl.hpp"
+#include "mthrl/target_policy.hpp"
 #include "parameter_space.hpp"
 
 namespace mthrl::pac {
@@ -35,7 +36,7 @@ struct Options {
 
 const PluginDescriptor& describe();
 
-class PacPolicy : public Policy {
+class PacPolicy : public Policy, public TargetPolicy {
  public:
   explicit PacPolicy(Options options) : options_(std::move(options)) {}
 
@@ -46,6 +47,9 @@ class PacPolicy : public Policy {
   bool learns() const override { return true; }
   void save_state(std::ostream& out) const override;
   void load_state(std::istream& in) override;
+  // pi^h_*: option argmax_k Q_*(s, k, x_*(s)), the parameters x_*(s) of every option, and that
+  // maximum as the value.
+  void target_decide(const nn::Matrix& observations, TargetDecisions& out) override;
 
   // y = r + gamma^steps (1 - d) max_k Q_target(s', k, x_target(s')).
   void compute_targets(const rl::ReplayBatch& batch, nn::Matrix& targets);
@@ -76,7 +80,7 @@ class PacPolicy : public Policy {
   std::int64_t updates_ = 0;
 
   // Scratch, reused so that steady-state acting and training do not allocate.
-  nn::Tape act_tape_, target_tape_, critic_tape_, actor_tape_;
+  nn::Tape act_tape_, target_tape_, critic_tape_, actor_tape_, decide_tape_;
   nn::Matrix act_input_, discount_, targets_, ascent_;
   std::vector<double> noisy_;
   std::vector<float> normalised_;

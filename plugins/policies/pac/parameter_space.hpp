@@ -1,7 +1,9 @@
 #pragma once
-// The continuous parameters of all K options as one vector: option k owns the block
-// [offset(k), offset(k) + size(k)). The networks work in a normalised space where every
-// parameter lies in [-1, 1]; the runner sees physical units (PolicySetup::option_params).
+// The continuous parameters of all K options as one vector, laid out by ParamLayout (option k
+// owns the block [offset(k), offset(k) + size(k))). The networks work in a normalised space
+// where every parameter lies in [-1, 1]; to_physical() maps onto the setup's bounds
+// (PolicySetup::option_params), which the runner makes [-1, 1] when it maps onto a guidance's
+// state-dependent bounds itself.
 
 #include <span>
 #include <vector>
@@ -16,10 +18,11 @@ class ParameterSpace {
   // Throws std::invalid_argument for bounds with low > high or non-finite values.
   explicit ParameterSpace(const std::vector<Bounds>& option_params);
 
-  int options() const { return static_cast<int>(offsets_.size()); }
-  int size() const { return static_cast<int>(low_.size()); }  // all parameters
-  int offset(int option) const { return offsets_[option]; }
-  int size(int option) const { return sizes_[option]; }
+  const ParamLayout& layout() const { return layout_; }
+  int options() const { return layout_.options(); }
+  int size() const { return static_cast<int>(layout_.total()); }  // all parameters
+  int offset(int option) const { return static_cast<int>(layout_.offset(option)); }
+  int size(int option) const { return static_cast<int>(layout_.size(option)); }
 
   // physical = low + (x + 1) / 2 (high - low); a fixed parameter (low == high) maps to low.
   void to_physical(std::span<const float> normalised, std::vector<double>& physical) const;
@@ -27,8 +30,8 @@ class ParameterSpace {
   void to_normalised(std::span<const double> physical, std::span<float> normalised) const;
 
  private:
-  std::vector<int> offsets_, sizes_;
-  std::vector<double> low_, high_;
+  ParamLayout layout_;
+  Bounds bounds_;  // of all parameters, in layout order
 };
 
 }  // namespace mthrl::pac

@@ -14,9 +14,9 @@
 
 #include "mthrl/driving/idm.hpp"
 #include "mthrl/driving/lane_follower.hpp"
+#include "mthrl/driving/stanley.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/scene.hpp"
-#include "mthrl/driving/stanley.hpp"
 
 namespace mthrl::rule {
 
@@ -28,7 +28,7 @@ struct ControllerOptions {
   double target_speed = 18.0;
   driving::LaneFollowerParams lane_follower;  // pid
   driving::IdmParams idm;                     // idm_stanley
-  driving::StanleyOptions stanley;           // idm_stanley
+  driving::StanleyOptions stanley;            // idm_stanley
 };
 
 // A command before the policy's action bounds are applied.

@@ -1,6 +1,6 @@
 #pragma once
 // RulePolicy: a rule-based controller (rule_controllers.hpp) behind the Policy interface. It
-// acts on the scene and guidance bound with bind_scene() (mthrl/rl/scene_consumer.hpp), not on
+// acts on the scene and guidance bound with bind_scene() (mthrl/scene_consumer.hpp), not on
 // the observation, and learns nothing (observe/update/save/load keep Policy's defaults).
 //
 // Spaces: a continuous action (steering [rad], acceleration [m/s^2]) in that order, the layout
@@ -8,7 +8,7 @@
 // paper's [-pi/6, pi/6] x [-3, 3]).
 
 #include "mthrl/policy.hpp"
-#include "mthrl/rl/scene_consumer.hpp"
+#include "mthrl/scene_consumer.hpp"
 #include "rule_controllers.hpp"
 
 namespace mthrl::rule {

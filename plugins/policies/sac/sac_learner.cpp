@@ -59,6 +59,11 @@ void SacLearner::next_actions(nn::Tape& tape, const nn::Matrix& next_observation
   entropy_term_ = static_cast<float>(alpha()) * log_prob.value();
 }
 
+void SacLearner::target_actions(nn::Tape& tape, const nn::Matrix& observation, nn::Matrix& action) {
+  action =
+      nn::tanh(nn::slice_cols(actor().forward(tape.input(observation)), 0, action_size())).value();
+}
+
 void SacLearner::correct_next_value(nn::Matrix& next_value) { next_value -= entropy_term_; }
 
 std::optional<double> SacLearner::improve_policy(const rl::TaggedBatch& batch) {

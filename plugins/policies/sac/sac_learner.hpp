@@ -49,6 +49,8 @@ class SacLearner : public rl::OffPolicyActorCritic {
   // a' ~ pi(.|z') from the update stream; keeps alpha log pi(a'|z') for correct_next_value().
   void next_actions(nn::Tape& tape, const nn::Matrix& next_observation,
                     nn::Matrix& next_action) override;
+  // SAC has no target actor: the current policy's mean action tanh(m(z)).
+  void target_actions(nn::Tape& tape, const nn::Matrix& observation, nn::Matrix& action) override;
   void correct_next_value(nn::Matrix& next_value) override;
   // Every critic step: the actor and alpha, then the critics' targets.
   std::optional<double> improve_policy(const rl::TaggedBatch& batch) override;

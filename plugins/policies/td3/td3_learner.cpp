@@ -38,6 +38,10 @@ void Td3Learner::next_actions(nn::Tape& tape, const nn::Matrix& next_observation
   }
 }
 
+void Td3Learner::target_actions(nn::Tape& tape, const nn::Matrix& observation, nn::Matrix& action) {
+  action = actor_target_->forward(tape.input(observation)).value();
+}
+
 std::optional<double> Td3Learner::improve_policy(const rl::TaggedBatch& batch) {
   const int delay = options_.ddpg ? 1 : options_.policy_delay;
   if (critic_updates() % delay != 0) return std::nullopt;

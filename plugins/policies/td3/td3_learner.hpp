@@ -51,6 +51,8 @@ class Td3Learner : public rl::OffPolicyActorCritic {
   // mu'(z'), smoothed (TD3) with clipped noise from the target-noise stream.
   void next_actions(nn::Tape& tape, const nn::Matrix& next_observation,
                     nn::Matrix& next_action) override;
+  // mu'(z) without smoothing.
+  void target_actions(nn::Tape& tape, const nn::Matrix& observation, nn::Matrix& action) override;
   // Every policy_delay critic steps (DDPG: every step): the actor, then every target.
   std::optional<double> improve_policy(const rl::TaggedBatch& batch) override;
   void add_stats(std::vector<std::pair<std::string, double>>& values) const override;

@@ -103,14 +103,14 @@ TEST(PolicyTd3, Td3TargetSmoothsClipsAndTakesTheMinimum) {
 TEST(PolicyTd3, BootstrapHookRewritesNextObservationsAndValues) {
   auto p = tiny(true);
   std::vector<std::int64_t> seen;
-  rl::BootstrapHook hook;
+  BootstrapHook hook;
   // Eq. 6/14 in miniature: row 1 "ended a high-level step", its z' gets another value.
-  hook.rewrite_next_observation = [&](const rl::BootstrapBatch& b, nn::Matrix& z) {
+  hook.rewrite_next_observation = [&](const BootstrapBatch& b, nn::Matrix& z) {
     seen.assign(b.transitions.begin(), b.transitions.end());
     z(1, 0) = 0.5f;
   };
   // Skill-Critic-like: add a constant to row 0's value.
-  hook.rewrite_next_value = [](const rl::BootstrapBatch&, const nn::Matrix& z, nn::Matrix& v) {
+  hook.rewrite_next_value = [](const BootstrapBatch&, const nn::Matrix& z, nn::Matrix& v) {
     EXPECT_EQ(z(1, 0), 0.5f);
     v(0, 0) += 10.0f;
   };

@@ -7,6 +7,7 @@
 //   high: {plugin: NAME, ...}       the high-level Policy plugin
 //   low: {plugin: NAME, ...}        the low-level Policy plugin
 //   safety: {plugin: NAME, ...}     a Safety plugin
+//   runner: {...}                   the training loop's own keys (runner/runner_options.hpp)
 // Validation reports the first problem as ConfigError with file:line:column, the key path and,
 // for unknown names, a did-you-mean.
 
@@ -31,10 +32,11 @@ struct SectionConfig {
   Settings settings;
 };
 
-// A validated experiment: one entry per section present, in the order env, guidance, high, low,
-// safety.
+// A validated experiment: one entry per plugin section present, in the order env, guidance,
+// high, low, safety; and the runner section, every key filled in (runner_options.hpp).
 struct MTHRL_API ExperimentConfig {
   std::vector<SectionConfig> sections;
+  Settings runner{"runner"};
   const SectionConfig* find(const std::string& section) const;
 };
 
@@ -49,6 +51,9 @@ MTHRL_API const std::vector<SectionRule>& section_rules();
 // keys and returns them with defaults filled in.
 MTHRL_API Settings validate_section(const ConfigNode& node, const std::string& section,
                                     const PluginDescriptor& descriptor);
+
+// Checks the `runner:` section (null when absent: every default) against runner::runner_keys().
+MTHRL_API Settings validate_runner_section(const ConfigNode* node);
 
 // Validates a whole composed config against the registered plugins.
 MTHRL_API ExperimentConfig validate_experiment(const ConfigNode& root, const Registry& registry);

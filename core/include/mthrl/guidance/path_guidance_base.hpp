@@ -1,7 +1,7 @@
 #pragma once
 // The part every path-point guidance plugin shares: the incremental update (Eq. 5) and the
 // encoding. A plugin derives from it and writes action_space_into(), build_into() and
-// inverse_into().
+// inverse_into(); update() relabels guidance.observed with the latter, in place.
 
 #include "mthrl/export.hpp"
 #include "mthrl/guidance.hpp"
@@ -17,8 +17,6 @@ class MTHRL_API PathGuidanceBase : public Guidance {
   // Re-expresses the guidance about the ego (reexpress()) and sets observed = inverse(), in place:
   // no allocation once the guidance has been built.
   void update(MotionGuidance& guidance, const DrivingScene& scene) const override;
-  // The result of inverse_into() in a new HighAction.
-  HighAction inverse(const MotionGuidance& guidance, const DrivingScene& scene) const final;
   std::size_t encoding_size() const override;
   void encode(const MotionGuidance& guidance, std::span<float> out) const override;
   // update() and encode() with one pass over the points (GuidanceEncoder::
@@ -30,10 +28,6 @@ class MTHRL_API PathGuidanceBase : public Guidance {
   PathGuidanceBase(int option_count, const SamplingOptions& sampling,
                    const EncodingOptions& encoding);
   const SamplingOptions& sampling() const { return sampling_; }
-  // Psi^-1 (see Guidance::inverse) written into `out`, reusing its parameter storage. `out` may
-  // be guidance.observed itself, so an implementation must not read guidance.observed.
-  virtual void inverse_into(const MotionGuidance& guidance, const DrivingScene& scene,
-                            HighAction& out) const = 0;
 
  private:
   SamplingOptions sampling_;

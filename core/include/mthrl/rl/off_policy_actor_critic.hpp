@@ -10,7 +10,7 @@
 //   update    replay.train.due() times: sample a batch, compute_targets(), train_critics(), then
 //             the learner's improve_policy()
 //   targets   y = r + gamma^n (1 - d) V with V = min_i Q_i'(z', a') (the learner's a' and
-//             correction), and the two BootstrapHook seams around it (bootstrap_hook.hpp)
+//             correction), and the two BootstrapHook seams around it (mthrl/bootstrap_target.hpp)
 //   state     the shared entries below, then the learner's own (save_more/load_more)
 //
 // Writing a learner: derive its options from ActorCriticOptions (actor_critic_options.hpp, which
@@ -24,6 +24,7 @@
 //   act_unit(tape, z, mode, u)   after warm-up: the unit action for observation z (1 x obs, on
 //                                `tape`) into u, in [-1, 1]; explore noise from explore_rng()
 //   next_actions(tape, z', a')   the target policy's unit actions at z' (B x obs) into a'
+//   target_actions(tape, z, a)   the same without any noise (TargetPolicy::target_decide)
 //   improve_policy(batch)        after each critic step: its actor step (actor_step() does the
 //                                frozen-critic Adam step) and target syncs; returns the actor
 //                                loss, or nothing when it skipped the actor (TD3's delay)
@@ -49,20 +50,21 @@
 #include <utility>
 #include <vector>
 
+#include "mthrl/bootstrap_target.hpp"
 #include "mthrl/export.hpp"
 #include "mthrl/nn/nn.hpp"
 #include "mthrl/policy.hpp"
 #include "mthrl/rl/action_scaling.hpp"
 #include "mthrl/rl/actor_critic_options.hpp"
-#include "mthrl/rl/bootstrap_hook.hpp"
 #include "mthrl/rl/critic_ensemble.hpp"
 #include "mthrl/rl/rng.hpp"
 #include "mthrl/rl/state_io.hpp"
 #include "mthrl/rl/tagged_replay.hpp"
+#include "mthrl/target_policy.hpp"
 
 namespace mthrl::rl {
 
-class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget {
+class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget, public TargetPolicy {
  public:
   // Throws std::invalid_argument without observations or a continuous action, or with options.
   void setup(const PolicySetup& setup) final;
@@ -73,6 +75,10 @@ class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget {
   void save_state(std::ostream& out) const final;
   void load_state(std::istream& in) final;
   void set_bootstrap_hook(BootstrapHook hook) final { hook_ = std::move(hook); }
+  std::int64_t replay_capacity() const final { return options_.replay.buffer_size; }
+  // The target policy's action (target_actions()), scaled to the setup's bounds, and
+  // min_i Q_i' of it; option -1.
+  void target_decide(const nn::Matrix& observations, TargetDecisions& out) final;
 
   // ---- The shared pieces of a gradient step, public for tests ----
   const TaggedBatch& sample_batch();
@@ -96,6 +102,10 @@ class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget {
                         std::span<float> unit) = 0;
   virtual void next_actions(nn::Tape& tape, const nn::Matrix& next_observation,
                             nn::Matrix& next_action) = 0;
+  // The deterministic target policy's unit actions at `observation` (B x obs): no exploration
+  // and no target smoothing; it must not draw from any random stream.
+  virtual void target_actions(nn::Tape& tape, const nn::Matrix& observation,
+                              nn::Matrix& action) = 0;
   // compute_targets() runs it on V = min_i Q_i'(z', a') before the hook's rewrite_next_value.
   // The target tape has been cleared since next_actions(): keep what it needs as matrices.
   virtual void correct_next_value(nn::Matrix& next_value);
@@ -134,9 +144,10 @@ class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget {
   std::int64_t critic_updates_ = 0;
 
   // Scratch kept across steps (no allocation in the steady state).
-  nn::Tape act_tape_, target_tape_, critic_tape_, actor_tape_;
+  nn::Tape act_tape_, target_tape_, critic_tape_, actor_tape_, decide_tape_;
   TaggedBatch batch_;
-  nn::Matrix next_obs_, next_action_, next_value_, discount_, y_, act_in_;
+  nn::Matrix next_obs_, next_action_, next_value_, discount_, y_, act_in_, decide_action_;
+  std::vector<double> decide_physical_;
   std::vector<float> unit_;
 };
 

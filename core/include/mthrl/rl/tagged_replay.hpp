@@ -1,6 +1,6 @@
 #pragma once
 // A ReplayBuffer whose rows also carry the sequence number of their transition (the k-th given
-// to observe()), so that a BootstrapHook (bootstrap_hook.hpp) can tell which transitions a batch
+// to observe()), so that a BootstrapHook (mthrl/bootstrap_target.hpp) can tell which transitions a batch
 // holds. The number rides in two extra float32 action columns, its high and low 24 bits, exact
 // for the first 2^48 transitions.
 //

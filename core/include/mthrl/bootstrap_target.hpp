@@ -23,7 +23,7 @@
 // deterministic for runs to be reproducible; it is not part of the saved state, so install it
 // again after load_state().
 //
-//   if (auto* t = dynamic_cast<rl::BootstrapTarget*>(low_policy)) t->set_bootstrap_hook(hook);
+//   if (auto* t = dynamic_cast<BootstrapTarget*>(low_policy)) t->set_bootstrap_hook(hook);
 
 #include <cstdint>
 #include <functional>
@@ -32,7 +32,7 @@
 #include "mthrl/export.hpp"
 #include "mthrl/nn/matrix.hpp"
 
-namespace mthrl::rl {
+namespace mthrl {
 
 struct BootstrapBatch {
   std::span<const std::int64_t> transitions;  // observe() sequence number of each row
@@ -54,6 +54,9 @@ class MTHRL_API BootstrapTarget {
  public:
   virtual ~BootstrapTarget();
   virtual void set_bootstrap_hook(BootstrapHook hook) = 0;
+  // How many of the latest transitions a batch can draw from (the replay capacity): a hook's
+  // side data for older transitions is never asked for, so a ring of this size holds it all.
+  virtual std::int64_t replay_capacity() const = 0;
 };
 
-}  // namespace mthrl::rl
+}  // namespace mthrl

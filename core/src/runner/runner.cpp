@@ -1,0 +1,352 @@
+#include "mthrl/runner/runner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "mthrl/io/atomic_file.hpp"
+#include "mthrl/rl/rng.hpp"
+#include "mthrl/runner/segment.hpp"
+#include "mthrl/scene_consumer.hpp"
+
+namespace mthrl::runner {
+
+// For each D^l row (by the low learner's observe() sequence number, modulo its replay
+// capacity): whether its transition ended a high-level segment without a terminal state, and
+// then the scene it ended in, from which the Eq. 15 target rebuilds the guidance.
+class Runner::SegmentEnds {
+ public:
+  explicit SegmentEnds(std::int64_t capacity)
+      : entries_(static_cast<std::size_t>(std::max<std::int64_t>(capacity, 1))) {}
+
+  void record(std::int64_t transition, bool ends, const DrivingScene& scene) {
+    Entry& e = entries_[slot(transition)];
+    e.ends = ends;
+    if (ends) e.scene.capture(scene);
+  }
+  bool ends(std::int64_t transition) const { return entries_[slot(transition)].ends; }
+  const SceneSnapshot& scene(std::int64_t transition) const {
+    return entries_[slot(transition)].scene;
+  }
+
+ private:
+  struct Entry {
+    bool ends = false;
+    SceneSnapshot scene;
+  };
+  std::size_t slot(std::int64_t transition) const {
+    return static_cast<std::size_t>(transition) % entries_.size();
+  }
+  std::vector<Entry> entries_;
+};
+
+namespace {
+
+constexpr std::uint64_t kSeedBits = (std::uint64_t{1} << 62) - 1;
+
+// Index of `name` in the env's action names, or `fallback` when it has none by that name.
+std::size_t action_index(const EnvSpec& spec, const char* name, std::size_t fallback) {
+  const auto it = std::find(spec.action_names.begin(), spec.action_names.end(), name);
+  return it == spec.action_names.end() ? fallback
+                                       : static_cast<std::size_t>(it - spec.action_names.begin());
+}
+
+}  // namespace
+
+std::uint64_t Runner::training_seed(std::uint64_t run_seed, std::int64_t k) {
+  return (std::uint64_t{2} << 62) |
+         (rl::derive_seed(run_seed, fmt::format("train/{}", k)) & kSeedBits);
+}
+
+std::uint64_t Runner::validation_seed(std::uint64_t run_seed, std::int64_t k) {
+  return (std::uint64_t{3} << 62) |
+         (rl::derive_seed(run_seed, fmt::format("validation/{}", k)) & kSeedBits);
+}
+
+std::uint64_t Runner::test_seed(std::uint64_t base, std::int64_t k) {
+  const std::uint64_t seed = base + static_cast<std::uint64_t>(k);
+  if (seed > kSeedBits || seed < base) {
+    throw std::invalid_argument(
+        fmt::format("test seeds must stay below 2^62, got {} + {}", base, k));
+  }
+  return seed;
+}
+
+Runner::Runner(Hierarchy hierarchy, const RunnerOptions& options)
+    : hierarchy_(std::move(hierarchy)), options_(options) {
+  Hierarchy& h = hierarchy_;
+  if (!h.env || !h.low) throw std::invalid_argument("runner: needs an env and a low level");
+  if (h.high && !h.guidance) throw std::invalid_argument("runner: a high level needs a guidance");
+  const EnvSpec& spec = h.env->spec();
+  observation_size_ = spec.observation_size;
+  encoding_size_ = h.guidance ? h.guidance->encoding_size() : 0;
+  z_.assign(observation_size_ + encoding_size_, 0.0f);
+  next_z_ = z_;
+  high_state_.assign(observation_size_, 0.0f);
+  steering_index_ = action_index(spec, "steering", 0);
+  acceleration_index_ = action_index(spec, "acceleration", 1);
+
+  if (h.high) {
+    // The options and their parameter counts do not depend on the state: read them once.
+    h.env->reset(rl::derive_seed(options_.seed, "probe"));
+    high_map_ = HighActionMap(h.guidance->action_space(h.env->scene()));
+    h.high->setup(
+        high_map_.policy_setup(observation_size_, rl::derive_seed(options_.seed, "high")));
+    high_learns_ = h.high->learns();
+    high_target_ = dynamic_cast<TargetPolicy*>(h.high.get());
+  }
+  PolicySetup low_setup{.observation_size = observation_size_ + encoding_size_,
+                        .continuous = spec.action,
+                        .seed = rl::derive_seed(options_.seed, "low")};
+  h.low->setup(low_setup);
+  low_learns_ = h.low->learns();
+  if (auto* consumer = dynamic_cast<SceneConsumer*>(h.low.get())) {
+    consumer->bind_scene(&h.env->scene(), h.guidance ? &guidance_ : nullptr);
+  }
+
+  // Eq. 7 / 15: the low-level target where the high level terminated.
+  auto* target = dynamic_cast<BootstrapTarget*>(h.low.get());
+  if (target == nullptr || !h.high || !low_learns_ ||
+      options_.low_bootstrap == LowBootstrap::kStored) {
+    return;
+  }
+  if (high_target_ == nullptr) {
+    throw std::invalid_argument(
+        "runner.low_bootstrap: the low level's target at a termination needs a high level "
+        "with target networks (dqn, pac, td3, sac); set runner.low_bootstrap: stored");
+  }
+  segment_ends_ = std::make_unique<SegmentEnds>(target->replay_capacity());
+  BootstrapHook hook;
+  if (options_.low_bootstrap == LowBootstrap::kHighTargetGuidance) {
+    hook.rewrite_next_observation = [this](const BootstrapBatch& b, nn::Matrix& z) {
+      rewrite_next_observation(b, z);
+    };
+  } else {
+    hook.rewrite_next_value = [this](const BootstrapBatch& b, const nn::Matrix& z, nn::Matrix& v) {
+      rewrite_next_value(b, z, v);
+    };
+  }
+  target->set_bootstrap_hook(std::move(hook));
+}
+
+Runner::~Runner() = default;
+
+bool Runner::learns() const { return low_learns_ || high_learns_; }
+
+void Runner::set_step_sink(metrics::EpisodeMetrics::StepSink sink) {
+  metrics_.set_step_sink(std::move(sink));
+}
+
+EpisodeResult Runner::run_episode(std::uint64_t seed, ActMode mode) {
+  EpisodeResult result;
+  result.seed = seed;
+  stat_sums_.clear();
+  stat_counts_.clear();
+  Env& env = *hierarchy_.env;
+  env.reset(seed);
+  metrics_.begin(env.scene());
+  env.observe_normalised(std::span<float>(z_).first(observation_size_));
+  step_ = {};
+  do {
+    // Lines 3-7: a high-level decision at s^h_t.
+    if (hierarchy_.high) {
+      decide(mode);
+      ++result.decisions;
+    }
+    // Lines 8-16: the low-level steps of the segment, until beta.
+    segment_steps_ = 0;
+    segment_reward_ = 0;
+    while (!low_step(mode)) {
+    }
+    // Lines 17-20: the high-level transition of the segment.
+    if (hierarchy_.high) finish_segment(mode);
+  } while (!step_.done());
+  result.metrics = metrics_.finish();
+  for (std::size_t i = 0; i < stat_sums_.size(); ++i) {
+    result.losses.emplace_back(stat_sums_[i].first,
+                               stat_sums_[i].second / static_cast<double>(stat_counts_[i]));
+  }
+  return result;
+}
+
+void Runner::decide(ActMode mode) {
+  const DrivingScene& scene = hierarchy_.env->scene();
+  const Guidance& guidance = *hierarchy_.guidance;
+  std::copy_n(z_.begin(), observation_size_, high_state_.begin());
+  guidance.action_space_into(scene, space_);  // the bounds at s (Eq. 17)
+  // Lines 4-5: a^h for every option, then (o_t, a^h_t) by Q^h.
+  hierarchy_.high->act(high_state_, mode, high_out_);
+  // Line 6: G_t = Psi(o_t, a^h_t), the normalised parameters mapped onto this state's bounds.
+  high_map_.to_action(high_out_, space_, action_);
+  guidance.build_into(action_, scene, guidance_);
+  // Line 7: the high-level safety correction acts here (the safety module's issue). D^h stores
+  // what the guidance executes, normalised again.
+  high_map_.to_executed(high_out_, guidance_.action, space_, high_executed_);
+  guidance.encode(guidance_, std::span<float>(z_).subspan(observation_size_));
+}
+
+bool Runner::low_step(ActMode mode) {
+  Env& env = *hierarchy_.env;
+  // Line 9: a^l from z = (s, G_u).
+  hierarchy_.low->act(z_, mode, low_out_);
+  // Line 10: the low-level safety correction acts here (the safety module's issue).
+  // Line 11.
+  step_ = env.step(low_out_.continuous);
+  ++segment_steps_;
+  segment_reward_ += step_.reward;
+  const DrivingScene& scene = env.scene();
+  env.observe_normalised(std::span<float>(next_z_).first(observation_size_));
+  // Line 12: G_u follows the ego (Eq. 5).
+  if (hierarchy_.guidance) {
+    hierarchy_.guidance->update_and_encode(guidance_, scene,
+                                           std::span<float>(next_z_).subspan(observation_size_));
+  }
+  // Line 13: beta (Eq. 11). A flat method has one segment: the episode.
+  const bool beta = segment_ends({.violation = scene.violation().any(),
+                                  .episode_over = step_.done(),
+                                  .steps = segment_steps_,
+                                  .n_max = hierarchy_.high ? options_.n_max : segment_steps_ + 1});
+  metrics_.record_step(
+      scene, {.steering = low_out_.continuous[steering_index_],
+              .acceleration = low_out_.continuous[acceleration_index_],
+              .scoring_reward = step_.reward,
+              .period = env.spec().control_period,
+              .target_lane = hierarchy_.guidance ? guidance_.target_lane : scene.ego().lane});
+  // Line 14: the D^l row and the low level's update.
+  if (mode == ActMode::kExplore && low_learns_) {
+    if (segment_ends_) segment_ends_->record(low_observed_, beta && !step_.terminated, scene);
+    Transition& t = low_transition_;  // assigned field by field: no allocation per step
+    t.observation = z_;
+    t.action = low_out_;
+    t.reward = step_.reward;
+    t.next_observation = next_z_;
+    t.terminated = step_.terminated;
+    t.truncated = step_.truncated;
+    hierarchy_.low->observe(t);
+    ++low_observed_;
+    add_stats("low", hierarchy_.low->update());
+  }
+  // Line 15: z <- z'.
+  std::swap(z_, next_z_);
+  return beta;
+}
+
+void Runner::finish_segment(ActMode mode) {
+  if (mode != ActMode::kExplore || !high_learns_) return;
+  // Lines 17-18: T^h = n T^l and r_h (Eq. 2).
+  const bool violation = hierarchy_.env->scene().violation().any();
+  const double r_h = segment_reward(segment_reward_, segment_steps_, violation, options_.r_vio);
+  // Line 19: the D^h row (s^h_t, (o^[s], a^[s]), r_h, s^h_{t+T^h}) and the high level's update.
+  Transition& t = high_transition_;
+  t.observation = high_state_;
+  t.action = high_executed_;
+  t.reward = r_h;
+  t.next_observation = std::span<const float>(z_).first(observation_size_);
+  t.terminated = step_.terminated;
+  t.truncated = step_.truncated;
+  t.steps = options_.high_discount == HighDiscount::kPerStep ? segment_steps_ : 1;
+  hierarchy_.high->observe(t);
+  add_stats("high", hierarchy_.high->update());
+}
+
+void Runner::add_stats(const char* level, const UpdateStats& stats) {
+  if (stats.updates == 0) return;
+  auto add = [this](std::string name, double value) {
+    for (std::size_t i = 0; i < stat_sums_.size(); ++i) {
+      if (stat_sums_[i].first == name) {
+        stat_sums_[i].second += value;
+        ++stat_counts_[i];
+        return;
+      }
+    }
+    stat_sums_.emplace_back(std::move(name), value);
+    stat_counts_.push_back(1);
+  };
+  add(fmt::format("{}.updates", level), stats.updates);
+  for (const auto& [name, value] : stats.values) add(fmt::format("{}.{}", level, name), value);
+}
+
+bool Runner::decide_at_segment_ends(const BootstrapBatch& batch,
+                                    const nn::Matrix& next_observation) {
+  end_rows_.clear();
+  for (std::size_t r = 0; r < batch.transitions.size(); ++r) {
+    const auto row = static_cast<Eigen::Index>(r);
+    if (batch.terminated(row, 0) == 0 && segment_ends_->ends(batch.transitions[r])) {
+      end_rows_.push_back(row);
+    }
+  }
+  if (end_rows_.empty()) return false;
+  const auto n = static_cast<Eigen::Index>(end_rows_.size());
+  end_states_.resize(n, static_cast<Eigen::Index>(observation_size_));
+  for (Eigen::Index j = 0; j < n; ++j) {
+    end_states_.row(j) =
+        next_observation.row(end_rows_[j]).head(static_cast<Eigen::Index>(observation_size_));
+  }
+  high_target_->target_decide(end_states_, decisions_);
+  return true;
+}
+
+void Runner::rewrite_next_observation(const BootstrapBatch& batch, nn::Matrix& next_observation) {
+  if (!decide_at_segment_ends(batch, next_observation)) return;
+  const Guidance& guidance = *hierarchy_.guidance;
+  for (std::size_t j = 0; j < end_rows_.size(); ++j) {
+    const Eigen::Index row = end_rows_[j];
+    const SceneSnapshot& scene =
+        segment_ends_->scene(batch.transitions[static_cast<std::size_t>(row)]);
+    // G' = Psi(pi^h_*(s')) at the bounds of s', encoded into z' = (s', G').
+    guidance.action_space_into(scene, hook_space_);
+    const auto values = decisions_.params.row(static_cast<Eigen::Index>(j));
+    decision_values_.assign(values.data(), values.data() + values.size());
+    high_map_.to_action(decisions_.option[j], decision_values_, hook_space_, hook_action_);
+    guidance.build_into(hook_action_, scene, hook_guidance_);
+    guidance.encode(hook_guidance_,
+                    std::span<float>(next_observation.row(row).data(), next_observation.cols())
+                        .subspan(observation_size_));
+  }
+}
+
+void Runner::rewrite_next_value(const BootstrapBatch& batch, const nn::Matrix& next_observation,
+                                nn::Matrix& next_value) {
+  if (!decide_at_segment_ends(batch, next_observation)) return;
+  // Skill-Critic: (1 - beta) Q_low'(z') + beta Q_high'(s', pi^h_*(s')), beta = 1 on these rows.
+  for (std::size_t j = 0; j < end_rows_.size(); ++j) {
+    next_value(end_rows_[j], 0) = decisions_.value(static_cast<Eigen::Index>(j), 0);
+  }
+}
+
+namespace {
+
+void save_policy(const Policy& policy, const std::filesystem::path& path) {
+  std::ostringstream bytes(std::ios::binary);
+  policy.save_state(bytes);
+  write_file_atomically(path, bytes.str());
+}
+
+void load_policy(Policy& policy, const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open the model file", path.string()));
+  try {
+    policy.load_state(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(
+        fmt::format("{}: does not fit this config's policy: {}", path.string(), e.what()));
+  }
+}
+
+}  // namespace
+
+void Runner::save_model(const std::filesystem::path& dir) const {
+  std::filesystem::create_directories(dir);
+  if (hierarchy_.high && high_learns_) save_policy(*hierarchy_.high, dir / "high.state");
+  if (low_learns_) save_policy(*hierarchy_.low, dir / "low.state");
+}
+
+void Runner::load_model(const std::filesystem::path& dir) {
+  if (hierarchy_.high && high_learns_) load_policy(*hierarchy_.high, dir / "high.state");
+  if (low_learns_) load_policy(*hierarchy_.low, dir / "low.state");
+}
+
+}  // namespace mthrl::runner

@@ -1,0 +1,62 @@
+#include "mthrl/runner/scene_snapshot.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace mthrl::runner {
+
+void SceneSnapshot::capture(const DrivingScene& scene) {
+  const int lanes = scene.lane_count();
+  if (lanes < 0 || lanes > kMaxLanes) {
+    throw std::invalid_argument(
+        fmt::format("SceneSnapshot: {} lanes, at most {} are supported", lanes, kMaxLanes));
+  }
+  ego_ = scene.ego();
+  time_ = scene.time();
+  lane_count_ = lanes;
+  for (int lane = 0; lane < lanes; ++lane) {
+    const Frenet f = scene.to_frenet(lane, ego_.x, ego_.y);
+    lanes_[static_cast<std::size_t>(lane)] = {f.s, f.r, scene.lane_heading(lane, f.s),
+                                              scene.lane_width(lane), scene.speed_limit(lane)};
+  }
+}
+
+std::size_t SceneSnapshot::index(int lane) const {
+  if (lane < 0 || lane >= lane_count_) {
+    throw std::out_of_range(fmt::format("SceneSnapshot: no lane {}", lane));
+  }
+  return static_cast<std::size_t>(lane);
+}
+
+// The lane's centreline through the ego's foot point F = ego - r n, with tangent t = (cos h,
+// sin h) and normal n = (-sin h, cos h) (positive r towards +y, scene.hpp).
+Frenet SceneSnapshot::to_frenet(int lane, double x, double y) const {
+  const LaneAtEgo& l = lanes_[index(lane)];
+  const double c = std::cos(l.heading), s = std::sin(l.heading);
+  const double dx = x - ego_.x, dy = y - ego_.y;
+  return {l.s + dx * c + dy * s, l.r - dx * s + dy * c};
+}
+
+void SceneSnapshot::from_frenet(int lane, Frenet f, double* x, double* y) const {
+  const LaneAtEgo& l = lanes_[index(lane)];
+  const double c = std::cos(l.heading), s = std::sin(l.heading);
+  const double ds = f.s - l.s, dr = f.r - l.r;
+  *x = ego_.x + ds * c - dr * s;
+  *y = ego_.y + ds * s + dr * c;
+}
+
+double SceneSnapshot::ego_centre_offset() const {
+  return ego_.lane >= 0 && ego_.lane < lane_count_ ? lanes_[index(ego_.lane)].r : 0.0;
+}
+
+VehicleState SceneSnapshot::predict(int vehicle, double dt) const {
+  if (vehicle != 0) throw std::out_of_range("SceneSnapshot: only the ego (index 0) is kept");
+  VehicleState v = ego_;
+  v.x += v.vx() * dt;
+  v.y += v.vy() * dt;
+  return v;
+}
+
+}  // namespace mthrl::runner

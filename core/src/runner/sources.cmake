@@ -1,0 +1,4 @@
+# The multi-timescale runner of Algorithm 1 (include/mthrl/runner/).
+list(APPEND MTHRL_RUNNER_SOURCES src/runner/high_action_map.cpp src/runner/hierarchy.cpp
+     src/runner/runner.cpp src/runner/runner_options.cpp src/runner/scene_snapshot.cpp
+     src/runner/segment.cpp)
