@@ -42,7 +42,8 @@ target_link_libraries(mthrl_core PUBLIC mthrl_flags Eigen3::Eigen Boost::headers
                                  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 set_target_properties(mthrl_core PROPERTIES OUTPUT_NAME mthrl_core)
 
-add_executable(mthrl host/main.cpp host/cli_plugins.cpp host/cli_validate.cpp host/host_context.cpp)
+add_executable(mthrl host/main.cpp host/cli_eval.cpp host/cli_plugins.cpp host/cli_train.cpp
+                     host/cli_validate.cpp host/host_context.cpp host/run_setup.cpp)
 target_link_libraries(mthrl PRIVATE mthrl::core CLI11::CLI11)
 target_compile_definitions(mthrl PRIVATE MTHRL_VERSION="${PROJECT_VERSION}")
 set_target_properties(mthrl PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")

@@ -56,6 +56,10 @@ int run(int argc, char** argv) {
   verbs.emplace_back(app.get_subcommand("plugins"), std::move(plugins));
   Handler validate = add_validate_verb(app, context);
   verbs.emplace_back(app.get_subcommand("validate"), std::move(validate));
+  Handler train = add_train_verb(app, context);
+  verbs.emplace_back(app.get_subcommand("train"), std::move(train));
+  Handler eval = add_eval_verb(app, context);
+  verbs.emplace_back(app.get_subcommand("eval"), std::move(eval));
   for (auto& verb : add_plugin_verbs(app, context)) verbs.push_back(std::move(verb));
 
   reject_unknown_verb(app, search.verb);

@@ -1,4 +1,10 @@
 # The multi-timescale runner of Algorithm 1 (include/mthrl/runner/).
-list(APPEND MTHRL_RUNNER_SOURCES src/runner/high_action_map.cpp src/runner/hierarchy.cpp
-     src/runner/runner.cpp src/runner/runner_options.cpp src/runner/scene_snapshot.cpp
-     src/runner/segment.cpp)
+list(APPEND MTHRL_RUNNER_SOURCES
+     src/runner/high_action_map.cpp
+     src/runner/hierarchy.cpp
+     src/runner/progress_log.cpp
+     src/runner/runner.cpp
+     src/runner/runner_options.cpp
+     src/runner/scene_snapshot.cpp
+     src/runner/segment.cpp
+     src/runner/training.cpp)

@@ -1,0 +1,112 @@
+// `mthrl eval RUN_DIR|CONFIG [--episodes 100] [--set KEY=VALUE]... [--out DIR] [--seed-base N]`:
+// the paper's test protocol. Greedy episodes of at most 100 s at V/C 0.3 on the fixed block of
+// test seeds base, base + 1, ... (Runner::test_seed), never seen in training or validation; a
+// Markdown table laid out like Table II on stdout; episodes.csv, steps.csv and
+// table.{md,csv,tex} in DIR (default RUN_DIR/test, or runs/<config>-<time>/test for a config).
+// A config is evaluated as it is, so only one whose policies learn nothing (IDM + Stanley) makes
+// sense without a run directory.
+
+#include <fmt/format.h>
+
+#include "mthrl/config/composer.hpp"
+#include "mthrl/metrics/episode_log.hpp"
+#include "mthrl/metrics/result_table.hpp"
+#include "mthrl/metrics/step_log.hpp"
+#include "mthrl/runner/training.hpp"
+#include "run_setup.hpp"
+#include "verbs.hpp"
+
+namespace mthrl::host {
+namespace {
+
+struct EvalArgs {
+  std::string target;
+  int episodes = 100;
+  std::vector<std::string> overrides;
+  std::string out;
+  std::uint64_t seed_base = 0;
+};
+
+// The test protocol (the paper's Sec. V): episodes of at most 100 s at V/C 0.3, applied to the
+// env keys that say so where the env declares them; the user's --set come after.
+std::vector<std::string> protocol_overrides(const Registry& registry,
+                                            const std::filesystem::path& config,
+                                            const std::vector<std::string>& user) {
+  const ExperimentConfig plain = validate_experiment(compose_config(config, user), registry);
+  std::vector<std::string> overrides;
+  if (const SectionConfig* env = plain.find("env")) {
+    const PluginDescriptor& d = *registry.find(PluginKind::kEnv, env->plugin).descriptor;
+    for (const auto& [key, value] : {std::pair{"duration", "100"}, {"paper.vc_ratio", "0.3"}}) {
+      for (const KeySpec& spec : d.keys) {
+        if (spec.name() == key) overrides.push_back(fmt::format("env.{}={}", key, value));
+      }
+    }
+  }
+  overrides.insert(overrides.end(), user.begin(), user.end());
+  return overrides;
+}
+
+int eval_verb(const Registry& registry, const EvalArgs& args) {
+  const std::filesystem::path target = args.target;
+  const bool run_dir = std::filesystem::is_directory(target);
+  const std::filesystem::path config = run_dir ? target / "config.yaml" : target;
+  const std::string method = run_dir ? read_run_method(target) : target.stem().string();
+  PreparedRun run =
+      prepare_run(registry, config, protocol_overrides(registry, config, args.overrides));
+  if (run_dir) {
+    try {
+      run.runner->load_model(target / "model");
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());  // a missing or mismatched model is bad input
+    }
+  } else if (run.runner->learns()) {
+    throw std::invalid_argument(fmt::format(
+        "{}: its policies learn; train it first (mthrl train {}) and evaluate the run directory",
+        target.string(), target.string()));
+  }
+  if (args.episodes < 1) throw std::invalid_argument("--episodes must be at least 1");
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < args.episodes; ++k)
+    seeds.push_back(runner::Runner::test_seed(args.seed_base, k));
+  const std::filesystem::path out = !args.out.empty()
+                                        ? std::filesystem::path(args.out)
+                                        : (run_dir ? target : default_run_dir(target)) / "test";
+
+  metrics::StepLog steps;
+  std::int64_t episode = 0;
+  run.runner->set_step_sink([&](const metrics::StepSample& s) { steps.add(episode, s); });
+  metrics::EpisodeLog log;
+  for (std::uint64_t seed : seeds) {
+    const runner::EpisodeResult r = run.runner->run_episode(seed, ActMode::kGreedy);
+    log.add(episode, seed, r.metrics);
+    ++episode;
+  }
+  metrics::ResultTable table;
+  table.add(method, log.summaries());
+  std::filesystem::create_directories(out);
+  log.write_csv(out / "episodes.csv");
+  steps.write_csv(out / "steps.csv");
+  table.write(out);
+  fmt::print("{}\n{} test episodes (seeds {}..{}) -> {}\n", table.markdown(), seeds.size(),
+             seeds.front(), seeds.back(), out.string());
+  return kExitOk;
+}
+
+}  // namespace
+
+Handler add_eval_verb(CLI::App& app, HostContext& context) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* verb =
+      app.add_subcommand("eval", "Evaluate a trained run (or a rule config) on the test protocol");
+  verb->add_option("TARGET", args->target, "A run directory of `mthrl train`, or a config")
+      ->required();
+  verb->add_option("--episodes", args->episodes, "Test episodes (default 100)");
+  verb->add_option("--set", args->overrides, "Override a key (repeatable)")->type_name("KEY=VALUE");
+  verb->add_option("--out", args->out, "Output directory (default RUN_DIR/test)")->type_name("DIR");
+  verb->add_option("--seed-base", args->seed_base,
+                   "First test seed (default 0): move the block for a check on unseen seeds")
+      ->type_name("N");
+  return [&context, args] { return eval_verb(context.registry, *args); };
+}
+
+}  // namespace mthrl::host

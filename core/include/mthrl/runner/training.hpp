@@ -1,0 +1,49 @@
+#pragma once
+// train(): a whole training run of a Runner into a run directory, as `mthrl train` runs it:
+//
+//   RUN_DIR/progress.csv   one row per training episode: episode, seed, total_steps, wall_s,
+//                          decisions, every metric (TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,
+//                          TTC_C,TTC_T,TR_train,steps,time_s: steps are the episode's own),
+//                          then the means of the learners' update values ("low.critic_loss", ...)
+//   RUN_DIR/eval.csv       one row per validation: episode (training episodes done), episodes,
+//                          wall_s, and the mean of every metric over the validation episodes
+//   RUN_DIR/model/         the policies' learned state (Runner::save_model), written every
+//                          runner.checkpoint_every episodes and at the end
+//
+// wall_s is the only column that differs between two runs with the same seed; everything else
+// is bit-identical. Validation runs greedy on Runner::validation_seed() episodes, disjoint from
+// the training and test seeds.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+
+#include "mthrl/export.hpp"
+#include "mthrl/metrics/statistics.hpp"
+#include "mthrl/runner/runner.hpp"
+
+namespace mthrl::runner {
+
+// What a progress display needs after each training episode.
+struct TrainingProgress {
+  std::int64_t episode = 0;   // 1-based: episodes done
+  std::int64_t episodes = 0;  // the budget
+  std::int64_t total_steps = 0;
+  double wall_s = 0;
+  const EpisodeResult* last = nullptr;
+};
+
+struct TrainingCallbacks {
+  std::function<void(const TrainingProgress&)> on_episode;
+  // After each validation, with the episodes done and the validation's statistics.
+  std::function<void(std::int64_t episode, const metrics::SummaryStats&)> on_validation;
+};
+
+// Trains for runner.options().episodes episodes, writing into `run_dir` (created if needed).
+MTHRL_API void train(Runner& runner, const std::filesystem::path& run_dir,
+                     const TrainingCallbacks& callbacks = {});
+
+// Greedy episodes on `seeds`, in order: the metrics of each.
+MTHRL_API std::vector<EpisodeResult> evaluate(Runner& runner, std::span<const std::uint64_t> seeds);
+
+}  // namespace mthrl::runner
