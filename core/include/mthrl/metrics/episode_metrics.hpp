@@ -57,7 +57,7 @@ struct StepRecordInput {
   double acceleration = 0;    // executed acceleration command [m/s^2], after any correction
   double scoring_reward = 0;  // the env's reward: Eq. 20 without the K terms
   // The reward the method trained on (Eq. 20 with the K terms); unset: equal to scoring_reward.
-  std::optional<double> training_reward;
+  std::optional<double> training_reward = std::nullopt;
   double period = 0.1;  // the control period T_l of this step [s], > 0
   // The lane the guidance steers to; a method without guidance passes the ego's current lane.
   int target_lane = 0;

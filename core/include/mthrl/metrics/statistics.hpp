@@ -32,7 +32,7 @@ MTHRL_API MeanStd mean_std(std::span<const double> values);
 
 // MeanStd of every column over a set of episodes (or of per-seed means).
 struct SummaryStats {
-  std::array<MeanStd, kMetricCount> columns;
+  std::array<MeanStd, kMetricCount> columns = {};
 
   const MeanStd& operator[](Metric m) const { return columns[static_cast<int>(m)]; }
   std::int64_t count() const { return columns[0].count; }

@@ -20,6 +20,8 @@ class StraightRoadScene : public DrivingScene {
   // Mutable state: the ego is vehicles_[0]; lane fields are refreshed by refresh_lanes().
   VehicleState& ego_state() { return vehicles_[0]; }
   void add_vehicle(const VehicleState& v) { vehicles_.push_back(v); }
+  // Vehicle `index` of vehicles() (0 is the ego), to move it between steps.
+  VehicleState& vehicle_state(int index) { return vehicles_.at(index); }
   void set_time(double t) { time_ = t; }
   // Sets every vehicle's lane to the lane closest to its y.
   void refresh_lanes();

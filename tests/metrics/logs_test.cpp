@@ -1,0 +1,97 @@
+// episodes.csv and steps.csv: the exact text of known rows, and the files written.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "mthrl/metrics/episode_log.hpp"
+#include "mthrl/metrics/step_log.hpp"
+#include "support/test_paths.hpp"
+
+namespace mthrl::metrics {
+namespace {
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+const EpisodeSummary kEpisode = {.tr = 84.5,
+                                 .ds = 12.25,
+                                 .tlc = 3,
+                                 .as = 0.0125,
+                                 .aa = 0.3,
+                                 .cdd = 0.1,
+                                 .cr_step = 0.001,
+                                 .cr_episode = 1,
+                                 .ttc_c = 9,
+                                 .ttc_t = 9.5,
+                                 .tr_train = 80,
+                                 .steps = 1000,
+                                 .time_s = 100};
+
+TEST(EpisodeLogTest, ColumnsAreTheCsvNamesInOrder) {
+  EXPECT_EQ(csv_columns(),
+            "TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s");
+  EXPECT_EQ(csv_values(kEpisode), "84.5,12.25,3,0.0125,0.3,0.1,0.001,1,9,9.5,80,1000,100");
+}
+
+TEST(EpisodeLogTest, OneRowPerEpisodeWithItsEpisodeAndSeed) {
+  EpisodeLog log;
+  log.add(0, 1000, kEpisode);
+  log.add(1, 18446744073709551615u, {.tr = -1.0 / 3, .steps = 1, .time_s = 0.1});
+  EXPECT_EQ(log.csv(),
+            "episode,seed,TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,"
+            "time_s\n"
+            "0,1000,84.5,12.25,3,0.0125,0.3,0.1,0.001,1,9,9.5,80,1000,100\n"
+            "1,18446744073709551615,-0.3333333333333333,0,0,0,0,0,0,0,0,0,0,1,0.1\n");
+  ASSERT_EQ(log.summaries().size(), 2u);
+  EXPECT_DOUBLE_EQ(log.summaries()[0].ds, 12.25);
+  EXPECT_EQ(log.rows()[1].seed, 18446744073709551615u);
+
+  const std::filesystem::path path = testing::scratch_dir() / "episodes.csv";
+  log.write_csv(path);
+  EXPECT_EQ(read(path), log.csv());
+}
+
+TEST(EpisodeLogTest, WritingIntoAMissingDirectoryNamesThePath) {
+  const std::filesystem::path path = testing::scratch_dir() / "missing" / "episodes.csv";
+  try {
+    EpisodeLog().write_csv(path);
+    FAIL() << "wrote into a missing directory";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(StepLogTest, OneRowPerStep) {
+  StepLog steps;
+  steps.add(3, {.step = 7,
+                .time_s = 0.8,
+                .speed = 19.5,
+                .acceleration = -1.25,
+                .steering = 0.02,
+                .centre_offset = -0.5,
+                .ttc_current = 4,
+                .ttc_target = 10,
+                .lane = 1,
+                .target_lane = 2,
+                .collision = true,
+                .scoring_reward = 0.75});
+  EXPECT_EQ(steps.rows(), 1);
+  EXPECT_EQ(steps.csv(),
+            "episode,step,time_s,speed,acceleration,steering,centre_offset,CDD,TTC_C,TTC_T,lane,"
+            "target_lane,collision,reward\n"
+            "3,7,0.8,19.5,-1.25,0.02,-0.5,0.5,4,10,1,2,1,0.75\n");
+
+  const std::filesystem::path path = testing::scratch_dir() / "steps.csv";
+  steps.write_csv(path);
+  EXPECT_EQ(read(path), steps.csv());
+}
+
+}  // namespace
+}  // namespace mthrl::metrics
