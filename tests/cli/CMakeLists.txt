@@ -1,9 +1,14 @@
 mthrl_add_test(cli_test SOURCES cli_test.cpp)
-# Runs the real host binary against the fixture plugins.
+# `mthrl train` / `mthrl eval` over the shipped method configs.
+mthrl_add_test(train_eval_test SOURCES train_eval_test.cpp)
+# Both run the real host binary, cli_test against the fixture plugins too.
 add_dependencies(cli_test mthrl mthrl_fixtures)
+add_dependencies(train_eval_test mthrl)
 # The suites over every shipped plugin and config are skipped in builds of a subset of plugins.
-if(MTHRL_ONLY_PLUGINS)
-  target_compile_definitions(cli_test PRIVATE MTHRL_ALL_PLUGINS=0)
-else()
-  target_compile_definitions(cli_test PRIVATE MTHRL_ALL_PLUGINS=1)
-endif()
+foreach(suite cli_test train_eval_test)
+  if(MTHRL_ONLY_PLUGINS)
+    target_compile_definitions(${suite} PRIVATE MTHRL_ALL_PLUGINS=0)
+  else()
+    target_compile_definitions(${suite} PRIVATE MTHRL_ALL_PLUGINS=1)
+  endif()
+endforeach()

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -44,6 +45,25 @@ class Runner::SegmentEnds {
 };
 
 namespace {
+
+// Adds the wall time of its scope to `slot` when `on`.
+class Timed {
+ public:
+  Timed(bool on, double& slot) : slot_(on ? &slot : nullptr) {
+    if (slot_ != nullptr) start_ = std::chrono::steady_clock::now();
+  }
+  ~Timed() {
+    if (slot_ != nullptr) {
+      *slot_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+  }
+  Timed(const Timed&) = delete;
+  Timed& operator=(const Timed&) = delete;
+
+ private:
+  double* slot_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 constexpr std::uint64_t kSeedBits = (std::uint64_t{1} << 62) - 1;
 
@@ -136,19 +156,28 @@ Runner::~Runner() = default;
 
 bool Runner::learns() const { return low_learns_ || high_learns_; }
 
+void Runner::set_profiling(bool on) {
+  profiling_ = on;
+  profile_ = {};
+}
+
 void Runner::set_step_sink(metrics::EpisodeMetrics::StepSink sink) {
   metrics_.set_step_sink(std::move(sink));
 }
 
 EpisodeResult Runner::run_episode(std::uint64_t seed, ActMode mode) {
+  Timed whole(profiling_, profile_.total);
   EpisodeResult result;
   result.seed = seed;
   stat_sums_.clear();
   stat_counts_.clear();
   Env& env = *hierarchy_.env;
-  env.reset(seed);
+  {
+    Timed t(profiling_, profile_.env);
+    env.reset(seed);
+    env.observe_normalised(std::span<float>(z_).first(observation_size_));
+  }
   metrics_.begin(env.scene());
-  env.observe_normalised(std::span<float>(z_).first(observation_size_));
   step_ = {};
   do {
     // Lines 3-7: a high-level decision at s^h_t.
@@ -176,9 +205,16 @@ void Runner::decide(ActMode mode) {
   const DrivingScene& scene = hierarchy_.env->scene();
   const Guidance& guidance = *hierarchy_.guidance;
   std::copy_n(z_.begin(), observation_size_, high_state_.begin());
-  guidance.action_space_into(scene, space_);  // the bounds at s (Eq. 17)
-  // Lines 4-5: a^h for every option, then (o_t, a^h_t) by Q^h.
-  hierarchy_.high->act(high_state_, mode, high_out_);
+  {
+    Timed t(profiling_, profile_.guidance);
+    guidance.action_space_into(scene, space_);  // the bounds at s (Eq. 17)
+  }
+  {
+    // Lines 4-5: a^h for every option, then (o_t, a^h_t) by Q^h.
+    Timed t(profiling_, profile_.high_act);
+    hierarchy_.high->act(high_state_, mode, high_out_);
+  }
+  Timed t(profiling_, profile_.guidance);
   // Line 6: G_t = Psi(o_t, a^h_t), the normalised parameters mapped onto this state's bounds.
   high_map_.to_action(high_out_, space_, action_);
   guidance.build_into(action_, scene, guidance_);
@@ -190,17 +226,25 @@ void Runner::decide(ActMode mode) {
 
 bool Runner::low_step(ActMode mode) {
   Env& env = *hierarchy_.env;
-  // Line 9: a^l from z = (s, G_u).
-  hierarchy_.low->act(z_, mode, low_out_);
+  {
+    // Line 9: a^l from z = (s, G_u).
+    Timed t(profiling_, profile_.low_act);
+    hierarchy_.low->act(z_, mode, low_out_);
+  }
   // Line 10: the low-level safety correction acts here (the safety module's issue).
-  // Line 11.
-  step_ = env.step(low_out_.continuous);
+  {
+    // Line 11.
+    Timed t(profiling_, profile_.env);
+    step_ = env.step(low_out_.continuous);
+    env.observe_normalised(std::span<float>(next_z_).first(observation_size_));
+  }
   ++segment_steps_;
+  ++profile_.steps;
   segment_reward_ += step_.reward;
   const DrivingScene& scene = env.scene();
-  env.observe_normalised(std::span<float>(next_z_).first(observation_size_));
-  // Line 12: G_u follows the ego (Eq. 5).
   if (hierarchy_.guidance) {
+    // Line 12: G_u follows the ego (Eq. 5).
+    Timed t(profiling_, profile_.guidance);
     hierarchy_.guidance->update_and_encode(guidance_, scene,
                                            std::span<float>(next_z_).subspan(observation_size_));
   }
@@ -217,6 +261,7 @@ bool Runner::low_step(ActMode mode) {
               .target_lane = hierarchy_.guidance ? guidance_.target_lane : scene.ego().lane});
   // Line 14: the D^l row and the low level's update.
   if (mode == ActMode::kExplore && low_learns_) {
+    Timed timed(profiling_, profile_.low_update);
     if (segment_ends_) segment_ends_->record(low_observed_, beta && !step_.terminated, scene);
     Transition& t = low_transition_;  // assigned field by field: no allocation per step
     t.observation = z_;
@@ -236,6 +281,7 @@ bool Runner::low_step(ActMode mode) {
 
 void Runner::finish_segment(ActMode mode) {
   if (mode != ActMode::kExplore || !high_learns_) return;
+  Timed timed(profiling_, profile_.high_update);
   // Lines 17-18: T^h = n T^l and r_h (Eq. 2).
   const bool violation = hierarchy_.env->scene().violation().any();
   const double r_h = segment_reward(segment_reward_, segment_steps_, violation, options_.r_vio);
@@ -272,6 +318,7 @@ void Runner::add_stats(const char* level, const UpdateStats& stats) {
 bool Runner::decide_at_segment_ends(const BootstrapBatch& batch,
                                     const nn::Matrix& next_observation) {
   end_rows_.clear();
+  Timed timed(profiling_, profile_.bootstrap);
   for (std::size_t r = 0; r < batch.transitions.size(); ++r) {
     const auto row = static_cast<Eigen::Index>(r);
     if (batch.terminated(row, 0) == 0 && segment_ends_->ends(batch.transitions[r])) {
@@ -291,6 +338,7 @@ bool Runner::decide_at_segment_ends(const BootstrapBatch& batch,
 
 void Runner::rewrite_next_observation(const BootstrapBatch& batch, nn::Matrix& next_observation) {
   if (!decide_at_segment_ends(batch, next_observation)) return;
+  Timed timed(profiling_, profile_.bootstrap);
   const Guidance& guidance = *hierarchy_.guidance;
   for (std::size_t j = 0; j < end_rows_.size(); ++j) {
     const Eigen::Index row = end_rows_[j];

@@ -67,6 +67,20 @@ struct EpisodeResult {
   std::vector<std::pair<std::string, double>> losses;
 };
 
+// Where the time of run_episode() goes, when profiling is on (Runner::set_profiling): seconds of
+// wall time in each part, summed over the episodes since it was turned on.
+struct RunnerProfile {
+  double env = 0;          // Env::reset, step, observe
+  double guidance = 0;     // action space, build, encode and update (Eq. 5)
+  double high_act = 0;     // the high level's act()
+  double low_act = 0;      // the low level's act()
+  double low_update = 0;   // the low level's observe() and update(), the Eq. 15 target included
+  double high_update = 0;  // the high level's observe() and update()
+  double bootstrap = 0;    // of low_update: the Eq. 15 rewrite (target decisions, rebuilt guidance)
+  double total = 0;        // the whole of run_episode()
+  std::int64_t steps = 0;  // low-level steps
+};
+
 class MTHRL_API Runner {
  public:
   // Sets the policies up (spaces from the env and the guidance, seeds from options.seed) and,
@@ -81,6 +95,10 @@ class MTHRL_API Runner {
   // One episode from env seed `seed`. kExplore trains (D^l and D^h rows observed, learners
   // updated); kGreedy evaluates and learns nothing.
   EpisodeResult run_episode(std::uint64_t seed, ActMode mode);
+
+  // Times the parts of every later episode (a few clock reads per step) into profile().
+  void set_profiling(bool on);
+  const RunnerProfile& profile() const { return profile_; }
 
   // Where each step's metrics sample goes (eval's steps.csv); empty: nowhere.
   void set_step_sink(metrics::EpisodeMetrics::StepSink sink);
@@ -127,6 +145,8 @@ class MTHRL_API Runner {
   TargetPolicy* high_target_ = nullptr;
   std::unique_ptr<SegmentEnds> segment_ends_;
   metrics::EpisodeMetrics metrics_;
+  bool profiling_ = false;
+  RunnerProfile profile_;
 
   // The episode in progress.
   StepResult step_{};

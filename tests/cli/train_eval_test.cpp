@@ -1,0 +1,174 @@
+// `mthrl train` and `mthrl eval` as a user runs them: every method config trains briefly and its
+// model evaluates; bad input is one line, exit status 2 and nothing on disk; the same seed gives
+// the same run in two processes.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "support/host_run.hpp"
+#include "support/test_paths.hpp"
+
+namespace mthrl {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::HostRun;
+using testing::read;
+using testing::run_host;
+using ::testing::StartsWith;
+
+constexpr bool kAllPlugins = MTHRL_ALL_PLUGINS;
+
+std::string config(const std::string& name) {
+  return (std::filesystem::path(MTHRL_SOURCE_DIR) / "configs" / (name + ".yaml")).string();
+}
+
+// A bounded run: 2 episodes of at most 20 s, one validation of one episode after each.
+const std::vector<std::string> kShort = {
+    "--set", "runner.episodes=2",      "--set", "runner.eval_every=1",
+    "--set", "runner.eval_episodes=1", "--set", "env.duration=20"};
+
+HostRun train(const std::string& method, const std::filesystem::path& dir,
+              std::vector<std::string> extra = {}) {
+  std::vector<std::string> args = {"train", config(method), "--run-dir", dir.string()};
+  args.insert(args.end(), kShort.begin(), kShort.end());
+  args.insert(args.end(), extra.begin(), extra.end());
+  return run_host(args);
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+constexpr const char* kMetricColumns =
+    "TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s";
+
+class EveryMethod : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryMethod, TrainsBrieflyAndItsModelEvaluates) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path dir = testing::scratch_dir() / "run";
+  const HostRun trained = train(GetParam(), dir);
+  ASSERT_EQ(trained.status, 0) << trained.err;
+  EXPECT_EQ(trained.out, dir.string() + "\n");
+  for (const char* file : {"config.yaml", "run.yaml", "progress.csv", "eval.csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  }
+  const std::vector<std::string> progress = lines(read(dir / "progress.csv"));
+  ASSERT_EQ(progress.size(), 3u);
+  EXPECT_THAT(progress[0], StartsWith(std::string("episode,seed,total_steps,wall_s,decisions,") +
+                                      kMetricColumns));
+  EXPECT_EQ(lines(read(dir / "eval.csv")).size(), 3u);
+
+  const std::filesystem::path out = testing::scratch_dir() / "test";
+  const HostRun eval = run_host(
+      {"eval", dir.string(), "--episodes", "2", "--out", out.string(), "--set", "env.duration=20"});
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  EXPECT_THAT(eval.out, HasSubstr("| " + GetParam() + " |"));
+  EXPECT_EQ(lines(read(out / "episodes.csv")).size(), 3u);
+  EXPECT_THAT(read(out / "episodes.csv"),
+              StartsWith(std::string("episode,seed,") + kMetricColumns));
+  for (const char* file : {"steps.csv", "table.md", "table.csv", "table.tex"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Configs, EveryMethod,
+                         ::testing::Values("ppo", "gen_h_rl", "class_hrl", "mhrl_i", "skill_critic",
+                                           "mthrl_h"));
+
+TEST(Eval, ARuleConfigEvaluatesWithoutTraining) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path out = testing::scratch_dir() / "test";
+  const HostRun eval = run_host({"eval", config("idm_stanley"), "--episodes", "2", "--out",
+                                 out.string(), "--set", "env.duration=20"});
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  EXPECT_THAT(eval.out, HasSubstr("| idm_stanley |"));
+  EXPECT_EQ(lines(read(out / "episodes.csv")).size(), 3u);
+}
+
+// One line on stderr, exit status 2, and `path` not created.
+void expect_refused(const HostRun& run, const std::string& message,
+                    const std::filesystem::path& path) {
+  EXPECT_EQ(run.status, 2) << run.err;
+  EXPECT_THAT(run.err, HasSubstr(message));
+  EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(path)) << path;
+}
+
+TEST(Eval, RefusesALearningConfigWithoutARun) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path out = testing::scratch_dir() / "test";
+  expect_refused(run_host({"eval", config("mthrl_h"), "--out", out.string()}),
+                 "its policies learn; train it first", out);
+}
+
+TEST(Eval, RefusesADirectoryThatIsNotARun) {
+  const std::filesystem::path dir = testing::scratch_dir("not-a-run");
+  expect_refused(run_host({"eval", dir.string()}), "not a run directory (no run.yaml)",
+                 dir / "test");
+}
+
+TEST(Eval, RefusesAModelThatDoesNotFitTheConfig) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path dir = testing::scratch_dir() / "run";
+  ASSERT_EQ(train("mhrl_i", dir).status, 0);
+  const std::filesystem::path out = testing::scratch_dir() / "test";
+  expect_refused(
+      run_host({"eval", dir.string(), "--out", out.string(), "--set", "low.actor.hidden=[8]"}),
+      "low.state: does not fit this config's policy", out);
+}
+
+TEST(Train, AConfigErrorWritesNothing) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path dir = testing::scratch_dir() / "run";
+  expect_refused(train("mthrl_h", dir, {"--set", "runner.n_mx=3"}),
+                 "runner.n_mx: unknown key for the runner; did you mean 'n_max'?", dir);
+}
+
+TEST(Train, NeverWritesIntoAnExistingRun) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path dir = testing::scratch_dir() / "run";
+  testing::write_file(dir / "progress.csv", "mine\n");
+  const HostRun run = train("mthrl_h", dir);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_THAT(run.err, HasSubstr("already exists and is not empty"));
+  EXPECT_EQ(read(dir / "progress.csv"), "mine\n");
+}
+
+// progress.csv without its wall_s column (the only one that may differ between runs).
+std::string without_wall_time(const std::string& csv) {
+  std::string out;
+  for (const std::string& line : lines(csv)) {
+    std::vector<std::string> cells;
+    std::istringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    cells.erase(cells.begin() + 3);  // episode,seed,total_steps,wall_s,...
+    for (const std::string& c : cells) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(Train, TheSameSeedGivesTheSameRunInTwoProcesses) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path a = testing::scratch_dir("a") / "run";
+  const std::filesystem::path b = testing::scratch_dir("b") / "run";
+  const std::filesystem::path c = testing::scratch_dir("c") / "run";
+  ASSERT_EQ(train("mthrl_h", a).status, 0);
+  ASSERT_EQ(train("mthrl_h", b).status, 0);
+  ASSERT_EQ(train("mthrl_h", c, {"--set", "runner.seed=1"}).status, 0);
+  EXPECT_EQ(without_wall_time(read(a / "progress.csv")),
+            without_wall_time(read(b / "progress.csv")));
+  EXPECT_EQ(read(a / "model" / "low.state"), read(b / "model" / "low.state"));
+  EXPECT_EQ(read(a / "model" / "high.state"), read(b / "model" / "high.state"));
+  EXPECT_NE(read(a / "model" / "low.state"), read(c / "model" / "low.state"));
+}
+
+}  // namespace
+}  // namespace mthrl
