@@ -32,10 +32,11 @@ std::shared_ptr<T> make(const Registry& registry, PluginKind kind, const std::st
   return registry.create<T>(name, make_settings(*registry.find(kind, name).descriptor, yaml));
 }
 
-// A small, fast low level that trains from the 10th transition on.
+// A small, fast low level that trains from the 10th transition on; DDPG's target has no
+// smoothing noise, so two target computations on one batch differ only where the hook acts.
 constexpr const char* kTinyTd3 =
-    "{actor: {hidden: [16]}, critic: {hidden: [16]}, batch_size: 32, buffer_size: 1000, "
-    "train: {start: 10}}";
+    "{mode: ddpg, actor: {hidden: [16]}, critic: {hidden: [16]}, batch_size: 32, "
+    "buffer_size: 1000, train: {start: 10}}";
 
 // A high level that always keeps its lane at mid distance, and whose TARGET policy picks
 // whatever the test says: it makes the Eq. 15 target observable.
@@ -75,27 +76,43 @@ struct Fixture {
   }
 };
 
-// y of one batch of the low level after an episode of 100 steps with decisions every 4 steps,
-// for the stub's current target choice.
+constexpr int kNMax = 4;
+
+// y of one batch of the low level after training episodes with decisions every kNMax steps, for
+// the stub's current target choice, and which transitions ended a segment.
 struct TargetProbe {
   rl::OffPolicyActorCritic* low;
   rl::TaggedBatch batch;
+  std::set<std::int64_t> segment_ends;  // without a terminal state
   nn::Matrix y() {
     nn::Matrix out;
     low->compute_targets(batch, out);
     return out;
   }
+  bool ends(std::size_t r) const { return segment_ends.count(batch.sequence[r]) > 0; }
 };
 
 TargetProbe probe(Runner& runner) {
-  runner.run_episode(Runner::training_seed(3, 0), ActMode::kExplore);
-  auto* low = dynamic_cast<rl::OffPolicyActorCritic*>(runner.hierarchy().low.get());
-  return {low, low->sample_batch()};
+  TargetProbe p;
+  std::int64_t first = 0;
+  for (int k = 0; first < 60; ++k) {
+    const EpisodeResult r = runner.run_episode(Runner::training_seed(3, k), ActMode::kExplore);
+    // Segments restart with each episode; its last step ends one too unless it was terminal.
+    for (std::int64_t i = kNMax - 1; i < r.metrics.steps - 1; i += kNMax)
+      p.segment_ends.insert(first + i);
+    if (r.metrics.cr_episode == 0 && r.metrics.time_s >= 10 - 1e-9) {
+      p.segment_ends.insert(first + r.metrics.steps - 1);  // truncated: a bootstrapped end
+    }
+    first += r.metrics.steps;
+  }
+  p.low = dynamic_cast<rl::OffPolicyActorCritic*>(runner.hierarchy().low.get());
+  p.batch = p.low->sample_batch();
+  return p;
 }
 
 TEST(Runner, TheLowTargetAtATerminationUsesTheGuidanceOfTheHighTargetPolicy) {
   Fixture f;
-  Runner runner(f.hierarchy(), {.seed = 3, .n_max = 4});
+  Runner runner(f.hierarchy(), {.seed = 3, .n_max = kNMax});
   TargetProbe p = probe(runner);
   f.high->target_option = 0;  // left, shortest
   f.high->target_param = -1;
@@ -106,10 +123,8 @@ TEST(Runner, TheLowTargetAtATerminationUsesTheGuidanceOfTheHighTargetPolicy) {
   int ends = 0, inner = 0;
   for (std::size_t r = 0; r < p.batch.sequence.size(); ++r) {
     const auto row = static_cast<Eigen::Index>(r);
-    // Segments of 4 steps: transitions 3, 7, ... end one; the episode's last one (99) too.
     const std::int64_t seq = p.batch.sequence[r];
-    const bool ends_segment = seq % 4 == 3 && p.batch.rows.terminated(row, 0) == 0;
-    if (ends_segment) {
+    if (p.ends(r)) {
       ++ends;
       EXPECT_NE(left(row, 0), right(row, 0)) << "transition " << seq;
     } else {
@@ -124,7 +139,7 @@ TEST(Runner, TheLowTargetAtATerminationUsesTheGuidanceOfTheHighTargetPolicy) {
 
 TEST(Runner, TheStoredNextStateIsKeptWhenAskedTo) {
   Fixture f;
-  Runner runner(f.hierarchy(), {.seed = 3, .n_max = 4, .low_bootstrap = LowBootstrap::kStored});
+  Runner runner(f.hierarchy(), {.seed = 3, .n_max = kNMax, .low_bootstrap = LowBootstrap::kStored});
   TargetProbe p = probe(runner);
   f.high->target_option = 0;
   const nn::Matrix left = p.y();
@@ -135,25 +150,31 @@ TEST(Runner, TheStoredNextStateIsKeptWhenAskedTo) {
 
 TEST(Runner, SkillCriticsTargetTakesTheHighValueAtATermination) {
   Fixture f;
-  Runner runner(f.hierarchy(), {.seed = 3, .n_max = 4, .low_bootstrap = LowBootstrap::kHighValue});
+  Runner runner(f.hierarchy(),
+                {.seed = 3, .n_max = kNMax, .low_bootstrap = LowBootstrap::kHighValue});
   TargetProbe p = probe(runner);
   f.high->target_value = 1000;
   const nn::Matrix y = p.y();
   const float gamma = 0.99f;  // td3's default
+  int ends = 0;
   for (std::size_t r = 0; r < p.batch.sequence.size(); ++r) {
     const auto row = static_cast<Eigen::Index>(r);
-    if (p.batch.sequence[r] % 4 == 3 && p.batch.rows.terminated(row, 0) == 0) {
+    if (p.ends(r)) {
+      ++ends;
       EXPECT_FLOAT_EQ(y(row, 0), p.batch.rows.reward(row, 0) + gamma * 1000);
+    } else {
+      EXPECT_LT(y(row, 0), 100);  // the low critic's own value, far from the stub's
     }
   }
+  EXPECT_GT(ends, 0);
 }
 
 TEST(Runner, DecidesAtMostEveryNMaxStepsAndCountsTheEpisode) {
   Fixture f;
-  Runner runner(f.hierarchy(), {.seed = 5, .n_max = 10});
+  Runner runner(f.hierarchy(), {.seed = 5, .n_max = 2});
   const EpisodeResult r = runner.run_episode(Runner::training_seed(5, 0), ActMode::kGreedy);
-  EXPECT_EQ(r.metrics.steps, 100);  // 10 s at 0.1 s, unless it crashed first
-  EXPECT_EQ(r.decisions, (r.metrics.steps + 9) / 10);
+  ASSERT_GT(r.metrics.steps, 2);
+  EXPECT_EQ(r.decisions, (r.metrics.steps + 1) / 2);
   EXPECT_GT(r.metrics.ds, 0);
   EXPECT_TRUE(r.losses.empty());  // greedy: nothing learned
 }
