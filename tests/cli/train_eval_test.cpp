@@ -52,7 +52,7 @@ class EveryMethod : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryMethod, TrainsBrieflyAndItsModelEvaluates) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const std::filesystem::path dir = testing::scratch_dir() / "run";
+  const std::filesystem::path dir = testing::scratch_dir("run") / "run";
   const HostRun trained = train(GetParam(), dir);
   ASSERT_EQ(trained.status, 0) << trained.err;
   EXPECT_EQ(trained.out, dir.string() + "\n");
@@ -65,7 +65,7 @@ TEST_P(EveryMethod, TrainsBrieflyAndItsModelEvaluates) {
                                       kMetricColumns));
   EXPECT_EQ(lines(read(dir / "eval.csv")).size(), 3u);
 
-  const std::filesystem::path out = testing::scratch_dir() / "test";
+  const std::filesystem::path out = testing::scratch_dir("test") / "out";
   const HostRun eval = run_host(
       {"eval", dir.string(), "--episodes", "2", "--out", out.string(), "--set", "env.duration=20"});
   ASSERT_EQ(eval.status, 0) << eval.err;
@@ -84,7 +84,7 @@ INSTANTIATE_TEST_SUITE_P(Configs, EveryMethod,
 
 TEST(Eval, ARuleConfigEvaluatesWithoutTraining) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const std::filesystem::path out = testing::scratch_dir() / "test";
+  const std::filesystem::path out = testing::scratch_dir("test") / "out";
   const HostRun eval = run_host({"eval", config("idm_stanley"), "--episodes", "2", "--out",
                                  out.string(), "--set", "env.duration=20"});
   ASSERT_EQ(eval.status, 0) << eval.err;
@@ -103,7 +103,7 @@ void expect_refused(const HostRun& run, const std::string& message,
 
 TEST(Eval, RefusesALearningConfigWithoutARun) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const std::filesystem::path out = testing::scratch_dir() / "test";
+  const std::filesystem::path out = testing::scratch_dir("test") / "out";
   expect_refused(run_host({"eval", config("mthrl_h"), "--out", out.string()}),
                  "its policies learn; train it first", out);
 }
@@ -116,9 +116,9 @@ TEST(Eval, RefusesADirectoryThatIsNotARun) {
 
 TEST(Eval, RefusesAModelThatDoesNotFitTheConfig) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const std::filesystem::path dir = testing::scratch_dir() / "run";
+  const std::filesystem::path dir = testing::scratch_dir("run") / "run";
   ASSERT_EQ(train("mhrl_i", dir).status, 0);
-  const std::filesystem::path out = testing::scratch_dir() / "test";
+  const std::filesystem::path out = testing::scratch_dir("test") / "out";
   expect_refused(
       run_host({"eval", dir.string(), "--out", out.string(), "--set", "low.actor.hidden=[8]"}),
       "low.state: does not fit this config's policy", out);
@@ -126,14 +126,14 @@ TEST(Eval, RefusesAModelThatDoesNotFitTheConfig) {
 
 TEST(Train, AConfigErrorWritesNothing) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const std::filesystem::path dir = testing::scratch_dir() / "run";
+  const std::filesystem::path dir = testing::scratch_dir("run") / "run";
   expect_refused(train("mthrl_h", dir, {"--set", "runner.n_mx=3"}),
                  "runner.n_mx: unknown key for the runner; did you mean 'n_max'?", dir);
 }
 
 TEST(Train, NeverWritesIntoAnExistingRun) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const std::filesystem::path dir = testing::scratch_dir() / "run";
+  const std::filesystem::path dir = testing::scratch_dir("run") / "run";
   testing::write_file(dir / "progress.csv", "mine\n");
   const HostRun run = train("mthrl_h", dir);
   EXPECT_EQ(run.status, 2);

@@ -45,9 +45,8 @@ void train(Runner& runner, const std::filesystem::path& run_dir,
            const TrainingCallbacks& callbacks) {
   const RunnerOptions& o = runner.options();
   std::filesystem::create_directories(run_dir);
-  ProgressLog progress(
-      run_dir / "progress.csv",
-      with_metrics({"episode", "seed", "steps", "total_steps", "wall_s", "decisions"}));
+  ProgressLog progress(run_dir / "progress.csv",
+                       with_metrics({"episode", "seed", "total_steps", "wall_s", "decisions"}));
   ProgressLog validation(run_dir / "eval.csv", with_metrics({"episode", "episodes", "wall_s"}));
   std::vector<std::uint64_t> validation_seeds;
   for (int k = 0; k < o.eval_episodes; ++k) {
@@ -64,10 +63,9 @@ void train(Runner& runner, const std::filesystem::path& run_dir,
     const EpisodeResult r = runner.run_episode(seed, ActMode::kExplore);
     total_steps += r.metrics.steps;
     const double wall_s = wall();
-    std::vector<std::string> cells = {
-        fmt::format("{}", episode + 1),     fmt::format("{}", seed),
-        fmt::format("{}", r.metrics.steps), fmt::format("{}", total_steps),
-        fmt::format("{:.3f}", wall_s),      fmt::format("{}", r.decisions)};
+    std::vector<std::string> cells = {fmt::format("{}", episode + 1), fmt::format("{}", seed),
+                                      fmt::format("{}", total_steps), fmt::format("{:.3f}", wall_s),
+                                      fmt::format("{}", r.decisions)};
     const std::vector<std::string> metric = split_csv(metrics::csv_values(r.metrics));
     cells.insert(cells.end(), metric.begin(), metric.end());
     progress.add(cells, r.losses);
