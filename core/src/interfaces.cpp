@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "mthrl/action_value.hpp"
 #include "mthrl/bootstrap_target.hpp"
 #include "mthrl/env.hpp"
 #include "mthrl/guidance.hpp"
@@ -52,6 +53,11 @@ void Guidance::update_and_encode(MotionGuidance& guidance, const DrivingScene& s
   encode(guidance, out);
 }
 Safety::~Safety() = default;
+void Safety::setup(const SafetySetup&) {}
+void Safety::begin_episode(std::int64_t, ActMode) {}
+void Safety::save_state(std::ostream&) const {}
+void Safety::load_state(std::istream&) {}
+ActionValueQuery::~ActionValueQuery() = default;
 SceneConsumer::~SceneConsumer() = default;
 BootstrapTarget::~BootstrapTarget() = default;
 TargetPolicy::~TargetPolicy() = default;

@@ -24,8 +24,9 @@
 //
 // Capabilities beyond these calls, which a runner or a safety module finds by dynamic_cast, are
 // declared beside this header: SceneConsumer (scene_consumer.hpp: acts on the scene and the
-// guidance), BootstrapTarget (bootstrap_target.hpp: a replaceable critic target) and
-// TargetPolicy (target_policy.hpp: decisions of the target networks).
+// guidance), BootstrapTarget (bootstrap_target.hpp: a replaceable critic target), TargetPolicy
+// (target_policy.hpp: decisions of the target networks) and ActionValueQuery
+// (action_value.hpp: Q(z, a) of given actions).
 
 #include <cstdint>
 #include <functional>

@@ -1,13 +1,76 @@
 #pragma once
-// Safety: the interface of safety modules (plugins/safety/*): risk of a guidance, corrections of
-// the high and low actions, and safety-aware termination (the paper's Eq. 9-13, 20, 21). The
-// runner issue fills in the correction contract; risk evaluation is what guidance needs first.
+// Safety: the interface of safety modules (plugins/safety/*), the hierarchical safety mechanism
+// of the paper's Sec. III-C. The runner (runner/runner.hpp) calls it at the three places of
+// Algorithm 1 where safety acts, and with no `safety:` section it calls nothing: every place is
+// then the identity.
+//
+//   safety.setup({...});                                   // once
+//   safety.begin_episode(episode, mode);                   // eta's schedule follows the episodes
+//   per decision   (line 7):  safety.correct_high(in, out)  // Eq. 8-9
+//   per step       (line 10): safety.correct_low(in, a)     // Eq. 10, a corrected in place
+//   after the step (line 13): safety.assess(scene, G, active) -> C (Eq. 12), the K terms of R_s
+//
+// The module owns its schedule of eta (the paper: 0 -> 0.9 over the first 80% of training) and
+// its threshold K_th, so that every key has one home.
 
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <span>
+#include <vector>
+
+#include "mthrl/action_value.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/plugin.hpp"
+#include "mthrl/policy.hpp"
 #include "mthrl/scene.hpp"
 
 namespace mthrl {
+
+struct SafetySetup {
+  double control_period = 0.1;         // T_l [s]
+  std::int64_t training_episodes = 0;  // the run's budget (runner.episodes)
+  std::uint64_t seed = 0;              // for any random stream of the module
+};
+
+// What the high-level correction sees (Algorithm 1, line 7).
+struct HighCorrectionInput {
+  const DrivingScene& scene;
+  // The high level's output: the selected option and parameters (exploration noise included),
+  // Q of every option and the noise-free parameters mu^h of every option (PolicyOutput).
+  const PolicyOutput& selected;
+  const HighActionSpace& space;    // the bounds at this state
+  const MotionGuidance& guidance;  // G_t, built from the selected action
+  // The physical action of option k with the policy's normalised parameters `values` (all
+  // options' blocks, as PolicyOutput::mean_params), at this state's bounds.
+  std::function<void(int option, std::span<const double> values, HighAction& out)> to_action;
+  // Psi on the current scene: the guidance of any action.
+  std::function<void(const HighAction& action, MotionGuidance& out)> build;
+};
+
+struct HighCorrection {
+  // eta K^h(G_t) >= K_th: the action below replaces the selected one. When false, the selected
+  // action passes unchanged, exploration noise included, and the correction counts as inactive
+  // for the termination C.
+  bool active = false;
+  HighAction action;  // (o^[s], a^[s]) in physical units, when active
+};
+
+// What the low-level correction sees (Algorithm 1, line 10).
+struct LowCorrectionInput {
+  const DrivingScene& scene;
+  std::span<const float> z;                  // the low level's state (s, G_u)
+  const MotionGuidance* guidance = nullptr;  // G_u; null for a method without guidance
+  ActionValueQuery* action_value = nullptr;  // Q^l(z, .), when the low level has one
+};
+
+// After each low-level step (Algorithm 1, line 13).
+struct SafetyAssessment {
+  bool terminate = false;  // C (Eq. 12): eta K^l >= K_th while the high correction was inactive
+  double risk_high = 0;    // K^h of the executed guidance
+  double risk_low = 0;     // K^l
+  double reward = 0;       // the K terms of R_s (Eq. 20), added to the low-level reward
+};
 
 struct RiskReport {
   std::vector<double> point_risk;  // per path point
@@ -18,7 +81,22 @@ class MTHRL_API Safety : public PluginObject {
  public:
   ~Safety() override;
 
+  virtual void setup(const SafetySetup& setup);
+  // Before each episode: `episode` is the number of training episodes done (eta's schedule);
+  // kGreedy for validation and test episodes.
+  virtual void begin_episode(std::int64_t episode, ActMode mode);
+
   virtual RiskReport risk(const MotionGuidance& guidance, const DrivingScene& scene) const = 0;
+  virtual void correct_high(const HighCorrectionInput& in, HighCorrection& out) = 0;
+  // Corrects the selected low-level action (physical units) in place.
+  virtual void correct_low(const LowCorrectionInput& in, std::span<double> action) = 0;
+  virtual SafetyAssessment assess(const DrivingScene& scene, const MotionGuidance* guidance,
+                                  bool high_correction_active) = 0;
+
+  // The module's training state (eta's schedule position, any learned part), for resume. The
+  // defaults write and read nothing.
+  virtual void save_state(std::ostream& out) const;
+  virtual void load_state(std::istream& in);
 };
 
 }  // namespace mthrl

@@ -25,6 +25,11 @@ struct VehicleState {
   double length = 5, width = 2;
   int lane = -1;  // closest lane
   bool crashed = false;
+  // What the vehicle's last step did: its acceleration along the heading, and across it
+  // (centripetal, positive turning towards +y) [m/s^2]. The APF risk's P_2 term (Eq. 22) reads
+  // the relative acceleration of a neighbour from them. Replayed logs give what they record.
+  double acceleration = 0;
+  double lateral_acceleration = 0;
 
   MTHRL_API double vx() const;  // speed * cos(heading)
   MTHRL_API double vy() const;  // speed * sin(heading)

@@ -71,6 +71,29 @@ void OffPolicyActorCritic::target_decide(const nn::Matrix& observations, TargetD
   }
 }
 
+void OffPolicyActorCritic::action_values(std::span<const float> observation,
+                                         std::span<const double> actions,
+                                         std::span<double> values) {
+  require_setup("action_values");
+  const auto n = static_cast<Eigen::Index>(values.size());
+  if (actions.size() != values.size() * static_cast<std::size_t>(action_size_)) {
+    throw std::invalid_argument(fmt::format("{}: action_values: {} values for {} actions of {}",
+                                            name_, actions.size(), values.size(), action_size_));
+  }
+  const auto columns = static_cast<Eigen::Index>(observation.size());
+  value_observation_ = nn::ConstMatrixMap<float>(observation.data(), 1, columns).replicate(n, 1);
+  value_action_.resize(n, action_size_);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    scaling_.to_unit(actions.subspan(static_cast<std::size_t>(i * action_size_),
+                                     static_cast<std::size_t>(action_size_)),
+                     std::span<float>(value_action_.row(i).data(), action_size_));
+  }
+  value_tape_.clear();
+  const nn::Var q =
+      critics_->q_min(value_tape_.input(value_observation_), value_tape_.input(value_action_));
+  for (Eigen::Index i = 0; i < n; ++i) values[static_cast<std::size_t>(i)] = q.value()(i, 0);
+}
+
 void OffPolicyActorCritic::observe(const Transition& t) {
   require_setup("observe");
   scaling_.to_unit(t.action.continuous, unit_);

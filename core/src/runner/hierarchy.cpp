@@ -31,17 +31,15 @@ Hierarchy make_hierarchy(const ExperimentConfig& config, const Registry& registr
     throw ConfigError(where(*high), "guidance",
                       "missing: a high level acts through a guidance section");
   }
-  if (section("safety") != nullptr) {
-    const SectionConfig* safety = section("safety");
-    throw ConfigError(where(*safety), "safety",
-                      "the runner does not call safety modules yet (the safety issue)");
-  }
   Hierarchy h;
   h.env = registry.create<Env>(env->plugin, env->settings);
   h.low = registry.create<Policy>(low->plugin, low->settings);
   if (guidance != nullptr)
     h.guidance = registry.create<Guidance>(guidance->plugin, guidance->settings);
   if (high != nullptr) h.high = registry.create<Policy>(high->plugin, high->settings);
+  if (const SectionConfig* safety = section("safety")) {
+    h.safety = registry.create<Safety>(safety->plugin, safety->settings);
+  }
   return h;
 }
 

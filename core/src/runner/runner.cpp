@@ -123,6 +123,12 @@ Runner::Runner(Hierarchy hierarchy, const RunnerOptions& options)
                         .seed = rl::derive_seed(options_.seed, "low")};
   h.low->setup(low_setup);
   low_learns_ = h.low->learns();
+  low_value_ = dynamic_cast<ActionValueQuery*>(h.low.get());
+  if (h.safety) {
+    h.safety->setup({.control_period = spec.control_period,
+                     .training_episodes = options_.episodes,
+                     .seed = rl::derive_seed(options_.seed, "safety")});
+  }
   if (auto* consumer = dynamic_cast<SceneConsumer*>(h.low.get())) {
     consumer->bind_scene(&h.env->scene(), h.guidance ? &guidance_ : nullptr);
   }
@@ -172,6 +178,8 @@ EpisodeResult Runner::run_episode(std::uint64_t seed, ActMode mode) {
   stat_sums_.clear();
   stat_counts_.clear();
   Env& env = *hierarchy_.env;
+  if (hierarchy_.safety) hierarchy_.safety->begin_episode(training_episodes_, mode);
+  if (mode == ActMode::kExplore) ++training_episodes_;
   {
     Timed t(profiling_, profile_.env);
     env.reset(seed);
@@ -218,8 +226,23 @@ void Runner::decide(ActMode mode) {
   // Line 6: G_t = Psi(o_t, a^h_t), the normalised parameters mapped onto this state's bounds.
   high_map_.to_action(high_out_, space_, action_);
   guidance.build_into(action_, scene, guidance_);
-  // Line 7: the high-level safety correction acts here (the safety module's issue). D^h stores
-  // what the guidance executes, normalised again.
+  // Line 7: the high-level safety correction (Eq. 8-9); when active, G^[s] replaces G_t. D^h
+  // stores what the guidance executes, normalised again.
+  high_correction_active_ = false;
+  if (hierarchy_.safety) {
+    const HighCorrectionInput in{
+        .scene = scene,
+        .selected = high_out_,
+        .space = space_,
+        .guidance = guidance_,
+        .to_action = [this](int option, std::span<const double> values,
+                            HighAction& out) { high_map_.to_action(option, values, space_, out); },
+        .build = [&](const HighAction& a,
+                     MotionGuidance& out) { guidance.build_into(a, scene, out); }};
+    hierarchy_.safety->correct_high(in, correction_);
+    high_correction_active_ = correction_.active;
+    if (correction_.active) guidance.build_into(correction_.action, scene, guidance_);
+  }
   high_map_.to_executed(high_out_, guidance_.action, space_, high_executed_);
   guidance.encode(guidance_, std::span<float>(z_).subspan(observation_size_));
 }
@@ -231,7 +254,15 @@ bool Runner::low_step(ActMode mode) {
     Timed t(profiling_, profile_.low_act);
     hierarchy_.low->act(z_, mode, low_out_);
   }
-  // Line 10: the low-level safety correction acts here (the safety module's issue).
+  if (hierarchy_.safety) {
+    // Line 10: the low-level safety correction (Eq. 10), in place.
+    const DrivingScene& before = env.scene();
+    hierarchy_.safety->correct_low({.scene = before,
+                                    .z = z_,
+                                    .guidance = hierarchy_.guidance ? &guidance_ : nullptr,
+                                    .action_value = low_value_},
+                                   low_out_.continuous);
+  }
   {
     // Line 11.
     Timed t(profiling_, profile_.env);
@@ -240,7 +271,6 @@ bool Runner::low_step(ActMode mode) {
   }
   ++segment_steps_;
   ++profile_.steps;
-  segment_reward_ += step_.reward;
   const DrivingScene& scene = env.scene();
   if (hierarchy_.guidance) {
     // Line 12: G_u follows the ego (Eq. 5).
@@ -248,15 +278,25 @@ bool Runner::low_step(ActMode mode) {
     hierarchy_.guidance->update_and_encode(guidance_, scene,
                                            std::span<float>(next_z_).subspan(observation_size_));
   }
-  // Line 13: beta (Eq. 11). A flat method has one segment: the episode.
+  // Line 13: the safety assessment (C of Eq. 12, the K terms of R_s in Eq. 20), then beta
+  // (Eq. 11). A flat method has one segment: the episode.
+  assessment_ = {};
+  if (hierarchy_.safety) {
+    assessment_ = hierarchy_.safety->assess(scene, hierarchy_.guidance ? &guidance_ : nullptr,
+                                            high_correction_active_);
+  }
+  const double reward = step_.reward + assessment_.reward;  // R^l = R_s + R_e + R_c
+  segment_reward_ += reward;
   const bool beta = segment_ends({.violation = scene.violation().any(),
                                   .episode_over = step_.done(),
+                                  .safety_termination = assessment_.terminate,
                                   .steps = segment_steps_,
                                   .n_max = hierarchy_.high ? options_.n_max : segment_steps_ + 1});
   metrics_.record_step(
       scene, {.steering = low_out_.continuous[steering_index_],
               .acceleration = low_out_.continuous[acceleration_index_],
               .scoring_reward = step_.reward,
+              .training_reward = reward,
               .period = env.spec().control_period,
               .target_lane = hierarchy_.guidance ? guidance_.target_lane : scene.ego().lane});
   // Line 14: the D^l row and the low level's update.
@@ -266,7 +306,7 @@ bool Runner::low_step(ActMode mode) {
     Transition& t = low_transition_;  // assigned field by field: no allocation per step
     t.observation = z_;
     t.action = low_out_;
-    t.reward = step_.reward;
+    t.reward = reward;
     t.next_observation = next_z_;
     t.terminated = step_.terminated;
     t.truncated = step_.truncated;

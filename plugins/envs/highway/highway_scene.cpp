@@ -5,6 +5,7 @@
 #include <string>
 
 #include "highway_env_reward.hpp"
+#include "mthrl/driving/bicycle.hpp"
 
 namespace highway {
 
@@ -24,6 +25,10 @@ void HighwayScene::refresh(double time) {
     s.width = kWidth;
     s.lane = v.lane;
     s.crashed = v.crashed;
+    // The command the last step integrated; across the heading, v times its yaw rate.
+    s.acceleration = v.applied.acceleration;
+    s.lateral_acceleration = v.speed * mthrl::driving::bicycle_yaw_rate(
+                                           sim_.params().bicycle, v.speed, v.applied.steering);
   }
 }
 

@@ -37,6 +37,11 @@ struct BicycleParams {
 MTHRL_API void clip_command(const BicycleParams& params, double speed, bool crashed,
                             BicycleCommand* command);
 
+// The slip angle beta = atan(tan(delta) / 2) of a steering angle delta (exactly 0 for 0).
+MTHRL_API double bicycle_slip(double steering);
+// The yaw rate v sin(beta) / (L / 2) [rad/s]; speed times it is the lateral acceleration.
+MTHRL_API double bicycle_yaw_rate(const BicycleParams& params, double speed, double steering);
+
 // One explicit Euler step of `dt` seconds with the command as given (not clipped here).
 MTHRL_API void bicycle_step(const BicycleParams& params, const BicycleCommand& command, double dt,
                             BicycleState* state);

@@ -50,6 +50,7 @@
 #include <utility>
 #include <vector>
 
+#include "mthrl/action_value.hpp"
 #include "mthrl/bootstrap_target.hpp"
 #include "mthrl/export.hpp"
 #include "mthrl/nn/nn.hpp"
@@ -64,7 +65,10 @@
 
 namespace mthrl::rl {
 
-class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget, public TargetPolicy {
+class MTHRL_API OffPolicyActorCritic : public Policy,
+                                       public BootstrapTarget,
+                                       public TargetPolicy,
+                                       public ActionValueQuery {
  public:
   // Throws std::invalid_argument without observations or a continuous action, or with options.
   void setup(const PolicySetup& setup) final;
@@ -79,6 +83,9 @@ class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget, pu
   // The target policy's action (target_actions()), scaled to the setup's bounds, and
   // min_i Q_i' of it; option -1.
   void target_decide(const nn::Matrix& observations, TargetDecisions& out) final;
+  // min_i Q_i(z, a) of the online critics for each given action.
+  void action_values(std::span<const float> observation, std::span<const double> actions,
+                     std::span<double> values) final;
 
   // ---- The shared pieces of a gradient step, public for tests ----
   const TaggedBatch& sample_batch();
@@ -144,10 +151,11 @@ class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget, pu
   std::int64_t critic_updates_ = 0;
 
   // Scratch kept across steps (no allocation in the steady state).
-  nn::Tape act_tape_, target_tape_, critic_tape_, actor_tape_, decide_tape_;
+  nn::Tape act_tape_, target_tape_, critic_tape_, actor_tape_, decide_tape_, value_tape_;
   TaggedBatch batch_;
   nn::Matrix next_obs_, next_action_, next_value_, discount_, y_, act_in_, decide_action_;
   std::vector<double> decide_physical_;
+  nn::Matrix value_observation_, value_action_;
   std::vector<float> unit_;
 };
 

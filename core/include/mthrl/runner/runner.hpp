@@ -8,11 +8,14 @@
 //   3-5   s^h from the env; the high level acts on it: an option and normalised parameters for
 //         every option (with mu^h and Q of every option for the safety correction)
 //   6     the parameters mapped onto the guidance's bounds at s (Eq. 17), the guidance G_t built
-//   7     the high-level safety correction (with no safety section: none)
-//   8-16  each low-level step: z = (s, G_u) -> a^l -> [low correction] -> env step -> G_u
-//         updated (Eq. 5) -> beta (Eq. 11: violation, i = n_max, or the episode's end) -> the
+//   7     the high-level safety correction (Eq. 8-9): when active, G^[s] is built from its
+//         action, and that is what D^h stores
+//   8-16  each low-level step: z = (s, G_u) -> a^l -> the low-level correction (Eq. 10) -> env
+//         step -> G_u updated (Eq. 5) -> the safety assessment (C of Eq. 12 and the K terms of
+//         R_s, Eq. 20) -> beta (Eq. 11: violation, i = n_max, C, or the episode's end) -> the
 //         D^l row, whose target at beta uses the guidance of pi^h_* at s' (Eq. 7, 15) -> the low
 //         level's update on its own cadence
+// Without a safety module the three safety calls are skipped: each is then the identity.
 //   17-20 on beta: r_h = mean of the segment's low-level rewards, or R_vio on a violation
 //         (Eq. 2) -> the D^h row (s, executed (o, a^h), r_h, s') -> the high level's update
 //
@@ -36,6 +39,7 @@
 #include "mthrl/runner/high_action_map.hpp"
 #include "mthrl/runner/runner_options.hpp"
 #include "mthrl/runner/scene_snapshot.hpp"
+#include "mthrl/safety.hpp"
 #include "mthrl/target_policy.hpp"
 
 namespace mthrl {
@@ -51,6 +55,7 @@ struct Hierarchy {
   std::shared_ptr<Guidance> guidance;  // required with a high level
   std::shared_ptr<Policy> high;        // null: a flat method
   std::shared_ptr<Policy> low;         // required
+  std::shared_ptr<Safety> safety;      // null: no safety mechanism (every call the identity)
 };
 
 // Makes the objects that `config` names. Throws ConfigError (at the offending section) for a
@@ -93,7 +98,8 @@ class MTHRL_API Runner {
   Runner& operator=(const Runner&) = delete;
 
   // One episode from env seed `seed`. kExplore trains (D^l and D^h rows observed, learners
-  // updated); kGreedy evaluates and learns nothing.
+  // updated) and counts as a training episode for the safety module's schedule; kGreedy
+  // evaluates and learns nothing.
   EpisodeResult run_episode(std::uint64_t seed, ActMode mode);
 
   // Times the parts of every later episode (a few clock reads per step) into profile().
@@ -143,6 +149,11 @@ class MTHRL_API Runner {
   bool low_learns_ = false, high_learns_ = false;
   HighActionMap high_map_;
   TargetPolicy* high_target_ = nullptr;
+  ActionValueQuery* low_value_ = nullptr;
+  std::int64_t training_episodes_ = 0;  // kExplore episodes run (the safety schedule's clock)
+  bool high_correction_active_ = false;
+  HighCorrection correction_;
+  SafetyAssessment assessment_;
   std::unique_ptr<SegmentEnds> segment_ends_;
   metrics::EpisodeMetrics metrics_;
   bool profiling_ = false;
