@@ -11,6 +11,12 @@ option(MTHRL_NATIVE "Compile for the build machine (-march=native); off for port
 option(MTHRL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MTHRL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MTHRL_WITH_LIBTORCH "Build the opt-in libtorch comparison benchmark" OFF)
+option(MTHRL_PORTABLE_NUMERICS
+       "The same numbers on every x86-64 machine: no -march=native, no floating-point contraction \
+(the determinism hash test compares its checked-in hash only then)" OFF)
+if(MTHRL_PORTABLE_NUMERICS AND MTHRL_NATIVE)
+  message(FATAL_ERROR "MTHRL_PORTABLE_NUMERICS=ON needs MTHRL_NATIVE=OFF")
+endif()
 
 find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

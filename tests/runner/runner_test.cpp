@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
 #include <sstream>
 
 #include "mthrl/config/schema.hpp"
@@ -196,6 +198,88 @@ TEST(Runner, TrainsBothLevelsOfMthrlH) {
   }
   EXPECT_TRUE(high) << "the high level never trained";
   EXPECT_TRUE(low) << "the low level never trained";
+}
+
+// A safety module whose every call is visible: the high correction always switches to the
+// leftmost option at its shortest distance, the low correction brakes straight ahead, and the
+// assessment terminates every second step with a fixed risk term.
+class StubSafety : public Safety {
+ public:
+  RiskReport risk(const MotionGuidance&, const DrivingScene&) const override { return {}; }
+  void begin_episode(std::int64_t episode, ActMode mode) override {
+    episodes.emplace_back(episode, mode);
+  }
+  void correct_high(const HighCorrectionInput& in, HighCorrection& out) override {
+    ++high_calls;
+    seen_q = in.selected.q_values.size();
+    std::vector<double> shortest(in.selected.mean_params.size(), -1.0);
+    out.active = true;
+    in.to_action(0, shortest, out.action);
+  }
+  void correct_low(const LowCorrectionInput& in, std::span<double> action) override {
+    ++low_calls;
+    had_value = in.action_value != nullptr;
+    action[0] = 0.0;   // steering
+    action[1] = -1.0;  // acceleration
+  }
+  SafetyAssessment assess(const DrivingScene&, const MotionGuidance* g, bool active) override {
+    guided = g != nullptr;
+    all_active = all_active && active;
+    return {.terminate = ++steps % 2 == 0, .reward = -0.5};
+  }
+
+  int high_calls = 0, low_calls = 0, steps = 0;
+  std::size_t seen_q = 0;
+  bool had_value = false, guided = false, all_active = true;
+  std::vector<std::pair<std::int64_t, ActMode>> episodes;
+};
+
+TEST(Runner, CallsTheSafetyModuleAtTheThreePlacesOfAlgorithm1) {
+  Fixture f;
+  auto safety = std::make_shared<StubSafety>();
+  Hierarchy h = f.hierarchy();
+  h.safety = safety;
+  Runner runner(std::move(h), {.seed = 4, .n_max = 10});
+  const EpisodeResult r = runner.run_episode(Runner::training_seed(4, 0), ActMode::kExplore);
+  // C every second step ends the segments before n_max.
+  EXPECT_EQ(r.decisions, (r.metrics.steps + 1) / 2);
+  EXPECT_EQ(safety->high_calls, r.decisions);
+  EXPECT_EQ(safety->low_calls, r.metrics.steps);
+  EXPECT_EQ(safety->seen_q, 3u);
+  EXPECT_TRUE(safety->had_value);  // td3 answers Q(z, a)
+  EXPECT_TRUE(safety->guided);
+  EXPECT_TRUE(safety->all_active);
+  // The corrected low action is what was executed, and the K terms are in the training reward.
+  EXPECT_DOUBLE_EQ(r.metrics.as, 0.0);
+  EXPECT_DOUBLE_EQ(r.metrics.aa, 1.0);
+  EXPECT_NEAR(r.metrics.tr_train, r.metrics.tr - 0.5 * 0.1 * r.metrics.steps, 1e-9);
+  runner.run_episode(Runner::validation_seed(4, 0), ActMode::kGreedy);
+  ASSERT_EQ(safety->episodes.size(), 2u);
+  EXPECT_EQ(safety->episodes[0], std::pair(std::int64_t{0}, ActMode::kExplore));
+  EXPECT_EQ(safety->episodes[1], std::pair(std::int64_t{1}, ActMode::kGreedy));
+}
+
+TEST(Runner, StoresTheCorrectedHighActionInDh) {
+  Fixture f;
+  auto safety = std::make_shared<StubSafety>();
+  // A high level that records what D^h gets.
+  class Recording : public StubHigh {
+   public:
+    void observe(const Transition& t) override { options.push_back(t.action.option); }
+    bool learns() const override { return true; }
+    std::vector<int> options;
+  };
+  auto high = std::make_shared<Recording>();
+  Hierarchy h = f.hierarchy();
+  h.high = high;
+  h.safety = safety;
+  Runner runner(std::move(h), {.seed = 4, .n_max = 10});
+  runner.run_episode(Runner::training_seed(4, 0), ActMode::kExplore);
+  ASSERT_FALSE(high->options.empty());
+  // The stub selects keep (1); the correction executes the leftmost lane, or keep when the ego
+  // is already in lane 0 (hybrid_quintic records an option beyond the road edge as keep).
+  for (int o : high->options) EXPECT_TRUE(o == 0 || o == 1) << o;
+  EXPECT_NE(std::count(high->options.begin(), high->options.end(), 0), 0);
 }
 
 std::string model_bytes(const Runner& runner) {

@@ -1,0 +1,79 @@
+// One number for a whole short MTHRL-H training run: the FNV-1a hash of every episode's metrics
+// and update values and of both learners' final state. A change that alters any number of a run
+// alters it. It is compared with the checked-in expected_hash.txt in the portable build (the
+// `determinism` preset); other builds (-march=native, FMA contraction) compute other numbers, so
+// there the test only checks that the hash is reproducible within the process.
+//
+// When a change is meant to alter the numbers, update the expected hash with
+//   tools/update-determinism-hash.sh
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "mthrl/config/composer.hpp"
+#include "mthrl/config/schema.hpp"
+#include "mthrl/hash/fnv1a.hpp"
+#include "mthrl/registry.hpp"
+#include "mthrl/runner/runner.hpp"
+
+namespace mthrl::runner {
+namespace {
+
+std::uint64_t hash_value(double v, std::uint64_t h) { return hash::fnv1a(&v, sizeof v, h); }
+
+// Three episodes of MTHRL-H at the prototype sizes, both levels training early.
+std::uint64_t run_hash() {
+  Registry registry(Registry::Options{.plugin_dirs = {MTHRL_BINARY_DIR "/lib/mthrl/plugins"},
+                                      .use_environment = false,
+                                      .use_default_dir = false});
+  registry.discover();
+  const ExperimentConfig c = validate_experiment(
+      compose_config(std::filesystem::path(MTHRL_SOURCE_DIR) / "configs" / "mthrl_h.yaml",
+                     {"env.duration=20", "low.train.start=32", "high.train.start=4",
+                      "high.batch_size=4", "runner.seed=7"}),
+      registry);
+  Runner runner(make_hierarchy(c, registry), read_runner_options(c.runner));
+  std::uint64_t h = hash::kFnv1aBasis;
+  for (int k = 0; k < 3; ++k) {
+    const EpisodeResult r = runner.run_episode(Runner::training_seed(7, k), ActMode::kExplore);
+    for (metrics::Metric m : metrics::kEpisodeColumns) h = hash_value(r.metrics.value(m), h);
+    for (const auto& [name, value] : r.losses) h = hash_value(value, hash::fnv1a(name, h));
+  }
+  for (const Policy* p : {runner.hierarchy().high.get(), runner.hierarchy().low.get()}) {
+    std::ostringstream state;
+    p->save_state(state);
+    h = hash::fnv1a(state.str(), h);
+  }
+  return h;
+}
+
+std::string hex(std::uint64_t h) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+TEST(Determinism, AShortMthrlHRunHasTheCheckedInHash) {
+  const std::string actual = hex(run_hash());
+  if (const char* out = std::getenv("MTHRL_WRITE_DETERMINISM_HASH")) {
+    std::ofstream(out) << actual << "\n";
+  }
+  EXPECT_EQ(actual, hex(run_hash())) << "the same run twice in one process differs";
+  if (!MTHRL_PORTABLE_NUMERICS) {
+    GTEST_SKIP() << "hash " << actual
+                 << ": compared only in the portable build (cmake --workflow --preset "
+                    "determinism)";
+  }
+  std::ifstream in(std::filesystem::path(MTHRL_SOURCE_DIR) / "tests" / "determinism" /
+                   "expected_hash.txt");
+  std::string expected;
+  in >> expected;
+  EXPECT_EQ(actual, expected) << "the numbers of a run changed; if that is meant, run "
+                                 "tools/update-determinism-hash.sh and commit the new hash";
+}
+
+}  // namespace
+}  // namespace mthrl::runner
