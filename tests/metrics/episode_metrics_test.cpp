@@ -23,7 +23,7 @@ class EpisodeMetricsTest : public ::testing::Test {
   }
 
   // Moves the ego to lateral position y (refreshing its lane) and records one step.
-  void step_at(double y, StepRecordInput in = {.target_lane = 1}) {
+  void step_at(double y, StepRecordInput in = {}) {
     scene_.ego_state().y = y;
     scene_.refresh_lanes();
     metrics_.record_step(scene_, in);
@@ -44,8 +44,11 @@ class EpisodeMetricsTest : public ::testing::Test {
 TEST_F(EpisodeMetricsTest, TotalRewardIsThePeriodTimesTheSumOfTheScoringReward) {
   metrics_.begin(scene_);
   for (double r : {1.0, 2.0, 3.0}) {
-    step_at(kWidth,
-            {.scoring_reward = r, .training_reward = r - 1, .period = 0.1, .target_lane = 1});
+    step_at(kWidth, {
+                        .scoring_reward = r,
+                        .training_reward = r - 1,
+                        .period = 0.1,
+                    });
   }
   const EpisodeSummary s = metrics_.finish();
   EXPECT_DOUBLE_EQ(s.tr, 0.1 * (1 + 2 + 3));
@@ -56,8 +59,14 @@ TEST_F(EpisodeMetricsTest, TotalRewardIsThePeriodTimesTheSumOfTheScoringReward) 
 
 TEST_F(EpisodeMetricsTest, TrainingRewardDefaultsToTheScoringReward) {
   metrics_.begin(scene_);
-  step_at(kWidth, {.scoring_reward = 0.8, .period = 0.5, .target_lane = 1});
-  step_at(kWidth, {.scoring_reward = -0.2, .period = 0.5, .target_lane = 1});
+  step_at(kWidth, {
+                      .scoring_reward = 0.8,
+                      .period = 0.5,
+                  });
+  step_at(kWidth, {
+                      .scoring_reward = -0.2,
+                      .period = 0.5,
+                  });
   const EpisodeSummary s = metrics_.finish();
   EXPECT_DOUBLE_EQ(s.tr, 0.5 * 0.8 + 0.5 * -0.2);
   EXPECT_DOUBLE_EQ(s.tr_train, s.tr);
@@ -76,9 +85,18 @@ TEST_F(EpisodeMetricsTest, DrivingSpeedIsTheMeanSpeedAfterEachStep) {
 
 TEST_F(EpisodeMetricsTest, SteeringAndAccelerationAreMeansOfTheirAbsoluteValues) {
   metrics_.begin(scene_);
-  step_at(kWidth, {.steering = -0.1, .acceleration = -3, .target_lane = 1});
-  step_at(kWidth, {.steering = 0.2, .acceleration = 1, .target_lane = 1});
-  step_at(kWidth, {.steering = 0.0, .acceleration = 2, .target_lane = 1});
+  step_at(kWidth, {
+                      .steering = -0.1,
+                      .acceleration = -3,
+                  });
+  step_at(kWidth, {
+                      .steering = 0.2,
+                      .acceleration = 1,
+                  });
+  step_at(kWidth, {
+                      .steering = 0.0,
+                      .acceleration = 2,
+                  });
   const EpisodeSummary s = metrics_.finish();
   EXPECT_DOUBLE_EQ(s.as, 0.1);
   EXPECT_DOUBLE_EQ(s.aa, 2.0);
@@ -191,21 +209,34 @@ TEST_F(EpisodeMetricsTest, LeaderThatIsNotClosingGivesTheCapAndTheCapIsAnOption)
 }
 
 TEST_F(EpisodeMetricsTest, TargetLaneEqualToTheCurrentLaneGivesEqualTtcs) {
+  // Leaders 30 m ahead in lane 1 (TTC 5 s) and 20 m ahead in lane 2 (TTC 3 s).
   scene_.add_vehicle({.id = 1, .x = 30, .y = kWidth, .speed = 15, .lane = 1});
+  scene_.add_vehicle({.id = 2, .x = 20, .y = 2 * kWidth, .speed = 15, .lane = 2});
+  metrics_ = EpisodeMetrics({.keep_samples = true});
   metrics_.begin(scene_);
   step_at(kWidth, {.target_lane = 1});
+  step_at(kWidth);            // no guidance: the ego's lane, 1
+  step_at(2 * kWidth - 1.0);  // no guidance, now in lane 2
   const EpisodeSummary s = metrics_.finish();
-  EXPECT_DOUBLE_EQ(s.ttc_c, 5.0);
+  EXPECT_DOUBLE_EQ(s.ttc_c, (5.0 + 5.0 + 3.0) / 3);
   EXPECT_DOUBLE_EQ(s.ttc_t, s.ttc_c);
+  EXPECT_EQ(metrics_.samples()[1].target_lane, 1);
+  EXPECT_EQ(metrics_.samples()[2].target_lane, 2);
 }
 
 TEST_F(EpisodeMetricsTest, BeginStartsAFreshEpisode) {
   metrics_.begin(scene_);
-  step_at(kWidth + 1, {.steering = 0.3, .scoring_reward = 5, .target_lane = 1});
+  step_at(kWidth + 1, {
+                          .steering = 0.3,
+                          .scoring_reward = 5,
+                      });
   step_at(2 * kWidth);
   metrics_.begin(scene_);
   scene_.ego_state().speed = 12;
-  step_at(kWidth, {.scoring_reward = 1, .period = 0.1, .target_lane = 1});
+  step_at(kWidth, {
+                      .scoring_reward = 1,
+                      .period = 0.1,
+                  });
   const EpisodeSummary s = metrics_.finish();
   EXPECT_EQ(s.steps, 1);
   EXPECT_DOUBLE_EQ(s.tr, 0.1);
@@ -257,10 +288,9 @@ TEST_F(EpisodeMetricsTest, MisuseAndBadInputAreErrors) {
   EXPECT_THROW(metrics_.record_step(scene_, {}), std::logic_error);
   metrics_.begin(scene_);
   EXPECT_THROW(metrics_.finish(), std::logic_error);
-  EXPECT_THROW(metrics_.record_step(scene_, {.period = 0, .target_lane = 1}),
-               std::invalid_argument);
+  EXPECT_THROW(metrics_.record_step(scene_, {.period = 0}), std::invalid_argument);
   EXPECT_THROW(metrics_.record_step(scene_, {.target_lane = 3}), std::invalid_argument);
-  EXPECT_THROW(metrics_.record_step(scene_, {.target_lane = -1}), std::invalid_argument);
+  EXPECT_THROW(metrics_.record_step(scene_, {.target_lane = -2}), std::invalid_argument);
   EXPECT_THROW(EpisodeMetrics({.ttc_cap = 0}), std::invalid_argument);
   EXPECT_THROW(EpisodeMetrics({.settle_fraction = 0.6}), std::invalid_argument);
   try {

@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "mthrl/metrics/episode_log.hpp"
@@ -12,13 +10,6 @@
 
 namespace mthrl::metrics {
 namespace {
-
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 const EpisodeSummary kEpisode = {.tr = 84.5,
                                  .ds = 12.25,
@@ -55,7 +46,7 @@ TEST(EpisodeLogTest, OneRowPerEpisodeWithItsEpisodeAndSeed) {
 
   const std::filesystem::path path = testing::scratch_dir() / "episodes.csv";
   log.write_csv(path);
-  EXPECT_EQ(read(path), log.csv());
+  EXPECT_EQ(testing::read_file(path), log.csv());
 }
 
 TEST(EpisodeLogTest, WritingIntoAMissingDirectoryNamesThePath) {
@@ -90,7 +81,7 @@ TEST(StepLogTest, OneRowPerStep) {
 
   const std::filesystem::path path = testing::scratch_dir() / "steps.csv";
   steps.write_csv(path);
-  EXPECT_EQ(read(path), steps.csv());
+  EXPECT_EQ(testing::read_file(path), steps.csv());
 }
 
 }  // namespace

@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -53,13 +51,6 @@ ResultTable two_rows() {
   table.add("MTHRL-H", mthrl_h);
   table.add("PPO", ppo);
   return table;
-}
-
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 TEST(ResultTableTest, MarkdownIsLaidOutLikeTableTwo) {
@@ -129,9 +120,9 @@ TEST(ResultTableTest, WriteCreatesTheDirectoryAndTheThreeFiles) {
   const std::filesystem::path dir = testing::scratch_dir() / "test";
   const ResultTable table = two_rows();
   table.write(dir);
-  EXPECT_EQ(read(dir / "table.md"), table.markdown());
-  EXPECT_EQ(read(dir / "table.csv"), table.csv());
-  EXPECT_EQ(read(dir / "table.tex"), table.latex());
+  EXPECT_EQ(testing::read_file(dir / "table.md"), table.markdown());
+  EXPECT_EQ(testing::read_file(dir / "table.csv"), table.csv());
+  EXPECT_EQ(testing::read_file(dir / "table.tex"), table.latex());
 }
 
 }  // namespace

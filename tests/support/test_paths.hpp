@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "gtest/gtest.h"
@@ -32,6 +33,14 @@ inline std::filesystem::path write_file(const std::filesystem::path& path,
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path) << text;
   return path;
+}
+
+// The whole file; empty when it cannot be read.
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace mthrl::testing

@@ -45,11 +45,12 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
     throw std::invalid_argument(
         fmt::format("metrics: step period is {}, must be a finite number > 0", in.period));
   }
-  if (in.target_lane < 0 || in.target_lane >= scene.lane_count()) {
+  const VehicleState& ego = scene.ego();
+  const int target = in.target_lane == StepRecordInput::kCurrentLane ? ego.lane : in.target_lane;
+  if (target < 0 || target >= scene.lane_count()) {
     throw std::invalid_argument(fmt::format("metrics: target lane {} outside 0..{}", in.target_lane,
                                             scene.lane_count() - 1));
   }
-  const VehicleState& ego = scene.ego();
   StepSample s{.step = steps_,
                .time_s = scene.time(),
                .speed = ego.speed,
@@ -57,9 +58,9 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
                .steering = in.steering,
                .centre_offset = scene.ego_centre_offset(),
                .ttc_current = scene.ttc_to_leader(ego.lane, options_.ttc_cap),
-               .ttc_target = scene.ttc_to_leader(in.target_lane, options_.ttc_cap),
+               .ttc_target = scene.ttc_to_leader(target, options_.ttc_cap),
                .lane = ego.lane,
-               .target_lane = in.target_lane,
+               .target_lane = target,
                .collision = false,
                .scoring_reward = in.scoring_reward};
 

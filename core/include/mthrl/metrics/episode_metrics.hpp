@@ -23,7 +23,7 @@
 //              while it was false after the previous step (or at begin), so that an ego that
 //              stays crashed counts once;  CR_episode = 1 if any collision, else 0;
 //   TTC_C    = mean ttc_to_leader(ego().lane, ttc_cap);
-//   TTC_T    = mean ttc_to_leader(target_lane, ttc_cap);
+//   TTC_T    = mean ttc_to_leader(target_lane, ttc_cap), target_lane defaulting to ego().lane;
 //   TLC      = lane changes, counted when the ego has settled in a new lane (below).
 //
 // Lane changes: the accumulator keeps a reference lane, the ego's lane at begin(). After a step,
@@ -59,8 +59,10 @@ struct StepRecordInput {
   // The reward the method trained on (Eq. 20 with the K terms); unset: equal to scoring_reward.
   std::optional<double> training_reward = std::nullopt;
   double period = 0.1;  // the control period T_l of this step [s], > 0
-  // The lane the guidance steers to; a method without guidance passes the ego's current lane.
-  int target_lane = 0;
+  // The lane the guidance steers to; kCurrentLane (a method without guidance): the ego's lane.
+  int target_lane = kCurrentLane;
+
+  static constexpr int kCurrentLane = -1;
 };
 
 // One step as steps.csv records it (the data of the paper's Figs. 4-6).
@@ -95,7 +97,7 @@ class MTHRL_API EpisodeMetrics {
   // Starts an episode on the scene right after reset; clears everything from the last one.
   void begin(const DrivingScene& scene);
   // Adds one low-level step. Throws std::logic_error before begin(), std::invalid_argument for a
-  // period that is not > 0 or a target lane outside 0..lane_count()-1.
+  // period that is not > 0 or a target lane that is neither kCurrentLane nor a lane of the scene.
   void record_step(const DrivingScene& scene_after, const StepRecordInput& in);
   // The summary of the steps so far (callable mid-episode). Throws std::logic_error with no step.
   EpisodeSummary finish() const;
