@@ -20,6 +20,10 @@
 namespace mthrl::guidance {
 namespace {
 
+using driving::stanley;
+using driving::StanleyCommand;
+using testing::StraightRoadScene;
+
 std::vector<PathPoint> straight_line(double y, double heading = 0) {
   std::vector<PathPoint> points;
   for (int j = -2; j <= 10; ++j) {
