@@ -10,33 +10,19 @@
 #include <vector>
 
 #include "mthrl/config/schema.hpp"
-#include "mthrl/env.hpp"
-#include "mthrl/guidance.hpp"
-#include "mthrl/registry.hpp"
-#include "mthrl/guidance/ego_frame.hpp"
 #include "mthrl/driving/scene_controllers.hpp"
 #include "mthrl/driving/stanley.hpp"
+#include "mthrl/env.hpp"
+#include "mthrl/guidance.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
+#include "mthrl/registry.hpp"
+#include "support/plugins.hpp"
 
 namespace mthrl {
 namespace {
 
-// Only the two plugins this test needs, so that an unfinished plugin elsewhere in the build
-// directory cannot fail it.
 std::unique_ptr<Registry> load_plugins() {
-  auto registry = std::make_unique<Registry>(
-      Registry::Options{.plugin_dirs = {MTHRL_BINARY_DIR "/lib/mthrl/plugins"},
-                        .use_environment = false,
-                        .use_default_dir = false});
-  for (const char* file : {"mthrl_env_highway.so", "mthrl_guidance_hybrid_quintic.so"}) {
-    registry->load(registry->search_path().front() / file);
-  }
-  return registry;
-}
-
-template <class T>
-std::shared_ptr<T> make(const Registry& registry, PluginKind kind, const std::string& name,
-                        const std::string& yaml) {
-  return registry.create<T>(name, make_settings(*registry.find(kind, name).descriptor, yaml));
+  return testing::load_plugins({"mthrl_env_highway.so", "mthrl_guidance_hybrid_quintic.so"});
 }
 
 // Lateral offset of (x, y) of `frame` from the polyline through `points` (x ascending).
@@ -51,14 +37,15 @@ double lateral_deviation(const std::vector<PathPoint>& points, double x, double 
 
 TEST(GuidanceHighway, StanleyTracksAHybridLaneChange) {
   const auto registry = load_plugins();
-  const auto env = make<Env>(*registry, PluginKind::kEnv, "highway", "{}");
-  const auto guidance = make<Guidance>(*registry, PluginKind::kGuidance, "hybrid_quintic", "{}");
+  const auto env = testing::make<Env>(*registry, "highway", "{}");
+  const auto guidance = testing::make<Guidance>(*registry, "hybrid_quintic", "{}");
   env->reset(7);
   const DrivingScene& scene = env->scene();
   const int start_lane = scene.ego().lane;
   const int option = start_lane + 1 < scene.lane_count() ? 2 : 0;  // right if there is a lane
   const HighActionSpace space = guidance->action_space(scene);
-  const double distance = 0.5 * (space.options[option].params.low[0] + space.options[option].params.high[0]);
+  const double distance =
+      0.5 * (space.options[option].params.low[0] + space.options[option].params.high[0]);
   MotionGuidance g = guidance->build({option, {distance}}, scene);
   const MotionGuidance planned = g;
   ASSERT_NE(g.target_lane, start_lane);

@@ -12,26 +12,14 @@
 #include "mthrl/config/schema.hpp"
 #include "mthrl/registry.hpp"
 #include "mthrl/rl/off_policy_actor_critic.hpp"
+#include "support/plugins.hpp"
 
 namespace mthrl::runner {
 namespace {
 
 std::unique_ptr<Registry> load_plugins() {
-  auto registry = std::make_unique<Registry>(
-      Registry::Options{.plugin_dirs = {MTHRL_BINARY_DIR "/lib/mthrl/plugins"},
-                        .use_environment = false,
-                        .use_default_dir = false});
-  for (const char* file : {"mthrl_env_highway.so", "mthrl_guidance_hybrid_quintic.so",
-                           "mthrl_policy_td3.so", "mthrl_policy_pac.so"}) {
-    registry->load(registry->search_path().front() / file);
-  }
-  return registry;
-}
-
-template <class T>
-std::shared_ptr<T> make(const Registry& registry, PluginKind kind, const std::string& name,
-                        const std::string& yaml) {
-  return registry.create<T>(name, make_settings(*registry.find(kind, name).descriptor, yaml));
+  return testing::load_plugins({"mthrl_env_highway.so", "mthrl_guidance_hybrid_quintic.so",
+                                "mthrl_policy_td3.so", "mthrl_policy_pac.so"});
 }
 
 // A small, fast low level that trains from the 10th transition on; DDPG's target has no
@@ -71,10 +59,10 @@ struct Fixture {
   std::unique_ptr<Registry> registry = load_plugins();
   std::shared_ptr<StubHigh> high = std::make_shared<StubHigh>();
   Hierarchy hierarchy() const {
-    return {.env = make<Env>(*registry, PluginKind::kEnv, "highway", "{duration: 10}"),
-            .guidance = make<Guidance>(*registry, PluginKind::kGuidance, "hybrid_quintic", "{}"),
+    return {.env = testing::make<Env>(*registry, "highway", "{duration: 10}"),
+            .guidance = testing::make<Guidance>(*registry, "hybrid_quintic", "{}"),
             .high = high,
-            .low = make<Policy>(*registry, PluginKind::kPolicy, "td3", kTinyTd3)};
+            .low = testing::make<Policy>(*registry, "td3", kTinyTd3)};
   }
 };
 
@@ -183,12 +171,13 @@ TEST(Runner, DecidesAtMostEveryNMaxStepsAndCountsTheEpisode) {
 
 TEST(Runner, TrainsBothLevelsOfMthrlH) {
   const auto registry = load_plugins();
-  Hierarchy h{.env = make<Env>(*registry, PluginKind::kEnv, "highway", "{duration: 20}"),
-              .guidance = make<Guidance>(*registry, PluginKind::kGuidance, "hybrid_quintic", "{}"),
-              .high = make<Policy>(*registry, PluginKind::kPolicy, "pac",
-                                   "{actor: {hidden: [16]}, critic: {hidden: [16]}, batch_size: 8, "
-                                   "train: {start: 8}}"),
-              .low = make<Policy>(*registry, PluginKind::kPolicy, "td3", kTinyTd3)};
+  Hierarchy h{.env = testing::make<Env>(*registry, "highway", "{duration: 20}"),
+              .guidance = testing::make<Guidance>(*registry, "hybrid_quintic", "{}"),
+              .high = testing::make<Policy>(
+                  *registry, "pac",
+                  "{actor: {hidden: [16]}, critic: {hidden: [16]}, batch_size: 8, "
+                  "train: {start: 8}}"),
+              .low = testing::make<Policy>(*registry, "td3", kTinyTd3)};
   Runner runner(std::move(h), {.seed = 1, .n_max = 5});
   const EpisodeResult r = runner.run_episode(Runner::training_seed(1, 0), ActMode::kExplore);
   bool high = false, low = false;
