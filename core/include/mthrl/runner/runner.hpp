@@ -51,11 +51,11 @@ namespace mthrl::runner {
 
 // The plugin objects of one experiment.
 struct Hierarchy {
-  std::shared_ptr<Env> env;            // required
-  std::shared_ptr<Guidance> guidance;  // required with a high level
-  std::shared_ptr<Policy> high;        // null: a flat method
-  std::shared_ptr<Policy> low;         // required
-  std::shared_ptr<Safety> safety;      // null: no safety mechanism (every call the identity)
+  std::shared_ptr<Env> env{};            // required
+  std::shared_ptr<Guidance> guidance{};  // required with a high level
+  std::shared_ptr<Policy> high{};        // null: a flat method
+  std::shared_ptr<Policy> low{};         // required
+  std::shared_ptr<Safety> safety{};      // null: no safety mechanism (every call the identity)
 };
 
 // Makes the objects that `config` names. Throws ConfigError (at the offending section) for a
