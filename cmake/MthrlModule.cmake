@@ -49,7 +49,7 @@ endfunction()
 # A GoogleTest executable registered with ctest through gtest_discover_tests. PLUGINS are the
 # plugins it loads at run time: it depends on them, and is skipped when MTHRL_ONLY_PLUGINS leaves
 # one of them out. Tests run from the
-# source tree root so that relative fixture paths (../shared/reference/...) resolve the same way
+# source tree root so that relative fixture paths (tests/fixtures/...) resolve the same way
 # for every suite; MTHRL_SOURCE_DIR and MTHRL_BINARY_DIR are passed in as definitions, and
 # tests/ is on the include path for the shared helpers ("support/policy_testing.hpp", ...).
 function(mthrl_add_test NAME)

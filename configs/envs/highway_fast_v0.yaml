@@ -1,5 +1,5 @@
 # highway-env's highway-fast-v0 (1.12.1) with ContinuousAction: the configuration of the parity
-# fixtures in ../shared/reference/highway-env/.
+# fixtures in tests/fixtures/highway-env/.
 env:
   plugin: highway
   scenario: highway_env

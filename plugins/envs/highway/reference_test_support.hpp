@@ -11,9 +11,9 @@
 
 namespace highway::testing {
 
-// Path of a file in ../shared/reference/highway-env/ (read at run time, never copied).
+// Path of a highway-env reference file vendored in tests/fixtures/highway-env/ (see its README).
 inline std::string reference_file(const std::string& name) {
-  return std::string(MTHRL_SOURCE_DIR "/../shared/reference/highway-env/") + name;
+  return std::string(MTHRL_SOURCE_DIR "/tests/fixtures/highway-env/") + name;
 }
 
 // The largest absolute difference found per numeric column, for reporting the tolerance reached.
