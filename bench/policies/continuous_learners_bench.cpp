@@ -1,5 +1,5 @@
 // Gradient updates per second of td3 (and its ddpg mode) and sac, one thread, at the sizes of
-// spec/algorithms.md: TD3's 256-256 with batch 256 and MTHRL's low-level prototype 256-128 with
+// docs/algorithms.md: TD3's 256-256 with batch 256 and MTHRL's low-level prototype 256-128 with
 // batch 128, on the low-level state z = (s, G_u): 42 state values + 69 guidance values.
 //
 //   build/bench/continuous_learners_bench

@@ -1,4 +1,4 @@
-// Updates/s of the pac and dqn learners at the network sizes of spec/algorithms.md, one thread:
+// Updates/s of the pac and dqn learners at the network sizes of docs/algorithms.md, one thread:
 // each iteration observes one transition and takes the gradient step update() schedules for it
 // (replay sampling, targets, critic + actor for pac, Adam, Polyak targets).
 //

@@ -1,4 +1,4 @@
-// Minibatch gradient steps per second of ppo, one thread, at the sizes of spec/algorithms.md:
+// Minibatch gradient steps per second of ppo, one thread, at the sizes of docs/algorithms.md:
 // 256-256 leaky ReLU actor and critic, minibatch 512 (rollout 8192 / 16), on the low-level state
 // z = (s, G_u) of 42 + 69 values with 2 actions (steer, accel).
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Stanley path tracking, as in the authors' prototype (spec/algorithms.md):
+// Stanley path tracking, as in the authors' prototype (docs/algorithms.md):
 //
 //   delta = psi_path(i*) - psi + atan2(k e, v),   clipped to +-max_steering
 //

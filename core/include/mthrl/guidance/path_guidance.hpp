@@ -1,7 +1,7 @@
 #pragma once
 // From a quintic to MotionGuidance: the boundary conditions of a path that starts at the ego and
 // ends parallel to the lanes at a target point, and the sampling of the path into g points (the
-// authors' prototype: 21 points, 0.2 s apart at speed max(5, v), spec/algorithms.md).
+// authors' prototype: 21 points, 0.2 s apart at speed max(5, v), docs/algorithms.md).
 
 #include <vector>
 

@@ -30,7 +30,7 @@ struct ReplayOptions {
   TargetSync target = {.mode = TargetMode::kPolyak, .tau = 0.005};
 };
 
-// Typical values for a high level on highway driving (../shared/spec/algorithms.md: gamma
+// Typical values for a high level on highway driving (docs/algorithms.md: gamma
 // 0.9-0.95, batch 128-256, buffer 20k-40k, tau 0.005), the defaults of dqn and pac: a 500-step
 // warm-up, Polyak averaging, or a hard copy every 1000 updates when `target.update: hard`.
 inline const ReplayOptions kHighLevelReplay = {
