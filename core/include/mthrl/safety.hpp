@@ -1,6 +1,6 @@
 #pragma once
 // Safety: the interface of safety modules (plugins/safety/*): risk of a guidance, corrections of
-// the high and low actions, and safety-aware termination (the paper's Eq. 9-13, 20, 21). The
+// the high and low actions, and safety-aware termination (the paper's Eq. 8-12, 20-22). The
 // runner issue fills in the correction contract; risk evaluation is what guidance needs first.
 
 #include "mthrl/guidance.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's state (Eq. 17, as DESIGN.md reads it): 42 values.
+// The paper's state (Eq. 19, as docs/paper-reading.md reads it): 42 values.
 //   ego:        [lane id, x, y, heading, vx, vy]
 //   6 slots:    [presence, dx, dy, dheading, dvx, dvy] for the front and rear vehicle in the ego's
 //               lane, the lane to its left (id - 1) and to its right (id + 1), in that order.

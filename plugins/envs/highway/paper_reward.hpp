@@ -1,5 +1,5 @@
 #pragma once
-// The environment part of the paper's low-level reward (Eq. 19, as DESIGN.md reads it):
+// The environment part of the paper's low-level reward (Eq. 20, as docs/paper-reading.md reads it):
 //   R   = R_s + R_e + R_c
 //   R_s = violation f_v                                    (f_v: collision or off road; the
 //                                                          -5 (K_h + K_l) risk terms come from

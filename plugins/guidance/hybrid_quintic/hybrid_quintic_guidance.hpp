@@ -1,5 +1,5 @@
 #pragma once
-// The hybrid motion guidance of the paper (Eq. 15 and Sec. IV-A): option o in {-w, 0, +w}
+// The hybrid motion guidance of the paper (Eq. 17 and Sec. IV-A): option o in {-w, 0, +w}
 // (left, keep, right: the target lane), parameter a_h = the longitudinal distance of the target
 // point, whose lateral coordinate is the target-lane centre. The path from the ego to it is the
 // quintic BVP of quintic_bvp.hpp, sampled into g points.

@@ -104,7 +104,7 @@ TEST(PolicyTd3, BootstrapHookRewritesNextObservationsAndValues) {
   auto p = tiny(true);
   std::vector<std::int64_t> seen;
   rl::BootstrapHook hook;
-  // Eq. 6/14 in miniature: row 1 "ended a high-level step", its z' gets another value.
+  // Eq. 7/15 in miniature: row 1 "ended a high-level step", its z' gets another value.
   hook.rewrite_next_observation = [&](const rl::BootstrapBatch& b, nn::Matrix& z) {
     seen.assign(b.transitions.begin(), b.transitions.end());
     z(1, 0) = 0.5f;

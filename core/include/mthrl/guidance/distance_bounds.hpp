@@ -1,6 +1,6 @@
 #pragma once
-// Bounds of the longitudinal distance x_d of a target point (the paper's A_h, Eq. 15), with the
-// values of the authors' prototype (spec/algorithms.md):
+// Bounds of the longitudinal distance x_d of a target point (the paper's A_h, Eq. 17), with the
+// values of the authors' prototype (docs/algorithms.md):
 //
 //   x_min = max(d_floor, sqrt|4 R0 |r_c| - r_c^2|, v^2 / (2 b))
 //   x_max = max(x_min, |r_c| v)

@@ -6,7 +6,7 @@
 //   y = r + gamma^steps (1 - terminated) V(z')
 //
 // with V(z') its own next-state value (TD3: min_i Q_i'(z', a~), SAC: min_i Q_i'(z', a') -
-// alpha log pi(a'|z')). A hierarchical runner needs to change that (the paper's Eq. 6/14, DAC's
+// alpha log pi(a'|z')). A hierarchical runner needs to change that (the paper's Eq. 7/15, DAC's
 // U(s', o)): where the high level terminated at s', the next low-level state is z' = (s', G')
 // with G' the guidance of the high-level TARGET policy at s', not the guidance stored with the
 // transition; Skill-Critic mixes in the high level's value, (1 - beta) Q_low' + beta Q_high'.
