@@ -1,16 +1,13 @@
 // Smoke tests of the host binary: each verb, each bad plugin, each bad config. Every failure
 // must be exactly one line on stderr with exit status 2, never a crash or a stack trace.
 
-#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "mthrl/registry.hpp"
+#include "support/host_run.hpp"
 #include "support/test_paths.hpp"
 
 namespace mthrl {
@@ -18,40 +15,10 @@ namespace {
 
 using testing::fixture_dir;
 using ::testing::HasSubstr;
+using testing::HostRun;
+using testing::read;
+using testing::run_host;
 using ::testing::StartsWith;
-
-struct HostRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string quote(const std::string& arg) {
-  std::string quoted = "'";
-  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-// Runs `mthrl ARGS...` with only the given plugin directory (no MTHRL_PLUGIN_PATH).
-HostRun run_host(const std::vector<std::string>& args) {
-  auto dir = testing::scratch_dir("host-output");
-  std::string command = "env -u MTHRL_PLUGIN_PATH " + quote(testing::host_binary().string());
-  for (const auto& arg : args) command += " " + quote(arg);
-  command += fmt::format(" >{} 2>{}", quote((dir / "out").string()), quote((dir / "err").string()));
-  int raw = std::system(command.c_str());
-  HostRun run;
-  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  run.out = read(dir / "out");
-  run.err = read(dir / "err");
-  return run;
-}
 
 // The plugin-dir arguments for one fixture case.
 std::vector<std::string> with(const std::string& fixture, std::vector<std::string> args) {

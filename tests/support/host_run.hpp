@@ -1,0 +1,53 @@
+#pragma once
+// Runs the built host binary `mthrl` as a user would, capturing its exit status and output.
+
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/test_paths.hpp"
+
+namespace mthrl::testing {
+
+struct HostRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+inline std::string shell_quote(const std::string& arg) {
+  std::string quoted = "'";
+  for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+// Runs `mthrl ARGS...` without MTHRL_PLUGIN_PATH, so that only the build's plugins (or the
+// --plugin-dir arguments) are found.
+inline HostRun run_host(const std::vector<std::string>& args) {
+  auto dir = scratch_dir("host-output");
+  std::string command = "env -u MTHRL_PLUGIN_PATH " + shell_quote(host_binary().string());
+  for (const auto& arg : args) command += " " + shell_quote(arg);
+  command += fmt::format(" >{} 2>{}", shell_quote((dir / "out").string()),
+                         shell_quote((dir / "err").string()));
+  int raw = std::system(command.c_str());
+  HostRun run;
+  run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  run.out = read(dir / "out");
+  run.err = read(dir / "err");
+  return run;
+}
+
+}  // namespace mthrl::testing
