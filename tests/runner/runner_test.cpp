@@ -5,31 +5,21 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
 #include <sstream>
 
 #include "mthrl/config/schema.hpp"
 #include "mthrl/registry.hpp"
 #include "mthrl/rl/off_policy_actor_critic.hpp"
+#include "support/plugins.hpp"
 
 namespace mthrl::runner {
 namespace {
 
 std::unique_ptr<Registry> load_plugins() {
-  auto registry = std::make_unique<Registry>(
-      Registry::Options{.plugin_dirs = {MTHRL_BINARY_DIR "/lib/mthrl/plugins"},
-                        .use_environment = false,
-                        .use_default_dir = false});
-  for (const char* file : {"mthrl_env_highway.so", "mthrl_guidance_hybrid_quintic.so",
-                           "mthrl_policy_td3.so", "mthrl_policy_pac.so"}) {
-    registry->load(registry->search_path().front() / file);
-  }
-  return registry;
-}
-
-template <class T>
-std::shared_ptr<T> make(const Registry& registry, PluginKind kind, const std::string& name,
-                        const std::string& yaml) {
-  return registry.create<T>(name, make_settings(*registry.find(kind, name).descriptor, yaml));
+  return testing::load_plugins({"mthrl_env_highway.so", "mthrl_guidance_hybrid_quintic.so",
+                                "mthrl_policy_td3.so", "mthrl_policy_pac.so"});
 }
 
 // A small, fast low level that trains from the 10th transition on; DDPG's target has no
@@ -69,10 +59,10 @@ struct Fixture {
   std::unique_ptr<Registry> registry = load_plugins();
   std::shared_ptr<StubHigh> high = std::make_shared<StubHigh>();
   Hierarchy hierarchy() const {
-    return {.env = make<Env>(*registry, PluginKind::kEnv, "highway", "{duration: 10}"),
-            .guidance = make<Guidance>(*registry, PluginKind::kGuidance, "hybrid_quintic", "{}"),
+    return {.env = testing::make<Env>(*registry, "highway", "{duration: 10}"),
+            .guidance = testing::make<Guidance>(*registry, "hybrid_quintic", "{}"),
             .high = high,
-            .low = make<Policy>(*registry, PluginKind::kPolicy, "td3", kTinyTd3)};
+            .low = testing::make<Policy>(*registry, "td3", kTinyTd3)};
   }
 };
 
@@ -181,12 +171,13 @@ TEST(Runner, DecidesAtMostEveryNMaxStepsAndCountsTheEpisode) {
 
 TEST(Runner, TrainsBothLevelsOfMthrlH) {
   const auto registry = load_plugins();
-  Hierarchy h{.env = make<Env>(*registry, PluginKind::kEnv, "highway", "{duration: 20}"),
-              .guidance = make<Guidance>(*registry, PluginKind::kGuidance, "hybrid_quintic", "{}"),
-              .high = make<Policy>(*registry, PluginKind::kPolicy, "pac",
-                                   "{actor: {hidden: [16]}, critic: {hidden: [16]}, batch_size: 8, "
-                                   "train: {start: 8}}"),
-              .low = make<Policy>(*registry, PluginKind::kPolicy, "td3", kTinyTd3)};
+  Hierarchy h{.env = testing::make<Env>(*registry, "highway", "{duration: 20}"),
+              .guidance = testing::make<Guidance>(*registry, "hybrid_quintic", "{}"),
+              .high = testing::make<Policy>(
+                  *registry, "pac",
+                  "{actor: {hidden: [16]}, critic: {hidden: [16]}, batch_size: 8, "
+                  "train: {start: 8}}"),
+              .low = testing::make<Policy>(*registry, "td3", kTinyTd3)};
   Runner runner(std::move(h), {.seed = 1, .n_max = 5});
   const EpisodeResult r = runner.run_episode(Runner::training_seed(1, 0), ActMode::kExplore);
   bool high = false, low = false;
@@ -196,6 +187,88 @@ TEST(Runner, TrainsBothLevelsOfMthrlH) {
   }
   EXPECT_TRUE(high) << "the high level never trained";
   EXPECT_TRUE(low) << "the low level never trained";
+}
+
+// A safety module whose every call is visible: the high correction always switches to the
+// leftmost option at its shortest distance, the low correction brakes straight ahead, and the
+// assessment terminates every second step with a fixed risk term.
+class StubSafety : public Safety {
+ public:
+  RiskReport risk(const MotionGuidance&, const DrivingScene&) const override { return {}; }
+  void begin_episode(std::int64_t episode, ActMode mode) override {
+    episodes.emplace_back(episode, mode);
+  }
+  void correct_high(const HighCorrectionInput& in, HighCorrection& out) override {
+    ++high_calls;
+    seen_q = in.selected.q_values.size();
+    std::vector<double> shortest(in.selected.mean_params.size(), -1.0);
+    out.active = true;
+    in.to_action(0, shortest, out.action);
+  }
+  void correct_low(const LowCorrectionInput& in, std::span<double> action) override {
+    ++low_calls;
+    had_value = in.action_value != nullptr;
+    action[0] = 0.0;   // steering
+    action[1] = -1.0;  // acceleration
+  }
+  SafetyAssessment assess(const DrivingScene&, const MotionGuidance* g, bool active) override {
+    guided = g != nullptr;
+    all_active = all_active && active;
+    return {.terminate = ++steps % 2 == 0, .reward = -0.5};
+  }
+
+  int high_calls = 0, low_calls = 0, steps = 0;
+  std::size_t seen_q = 0;
+  bool had_value = false, guided = false, all_active = true;
+  std::vector<std::pair<std::int64_t, ActMode>> episodes;
+};
+
+TEST(Runner, CallsTheSafetyModuleAtTheThreePlacesOfAlgorithm1) {
+  Fixture f;
+  auto safety = std::make_shared<StubSafety>();
+  Hierarchy h = f.hierarchy();
+  h.safety = safety;
+  Runner runner(std::move(h), {.seed = 4, .n_max = 10});
+  const EpisodeResult r = runner.run_episode(Runner::training_seed(4, 0), ActMode::kExplore);
+  // C every second step ends the segments before n_max.
+  EXPECT_EQ(r.decisions, (r.metrics.steps + 1) / 2);
+  EXPECT_EQ(safety->high_calls, r.decisions);
+  EXPECT_EQ(safety->low_calls, r.metrics.steps);
+  EXPECT_EQ(safety->seen_q, 3u);
+  EXPECT_TRUE(safety->had_value);  // td3 answers Q(z, a)
+  EXPECT_TRUE(safety->guided);
+  EXPECT_TRUE(safety->all_active);
+  // The corrected low action is what was executed, and the K terms are in the training reward.
+  EXPECT_DOUBLE_EQ(r.metrics.as, 0.0);
+  EXPECT_DOUBLE_EQ(r.metrics.aa, 1.0);
+  EXPECT_NEAR(r.metrics.tr_train, r.metrics.tr - 0.5 * 0.1 * r.metrics.steps, 1e-9);
+  runner.run_episode(Runner::validation_seed(4, 0), ActMode::kGreedy);
+  ASSERT_EQ(safety->episodes.size(), 2u);
+  EXPECT_EQ(safety->episodes[0], std::pair(std::int64_t{0}, ActMode::kExplore));
+  EXPECT_EQ(safety->episodes[1], std::pair(std::int64_t{1}, ActMode::kGreedy));
+}
+
+TEST(Runner, StoresTheCorrectedHighActionInDh) {
+  Fixture f;
+  auto safety = std::make_shared<StubSafety>();
+  // A high level that records what D^h gets.
+  class Recording : public StubHigh {
+   public:
+    void observe(const Transition& t) override { options.push_back(t.action.option); }
+    bool learns() const override { return true; }
+    std::vector<int> options;
+  };
+  auto high = std::make_shared<Recording>();
+  Hierarchy h = f.hierarchy();
+  h.high = high;
+  h.safety = safety;
+  Runner runner(std::move(h), {.seed = 4, .n_max = 10});
+  runner.run_episode(Runner::training_seed(4, 0), ActMode::kExplore);
+  ASSERT_FALSE(high->options.empty());
+  // The stub selects keep (1); the correction executes the leftmost lane, or keep when the ego
+  // is already in lane 0 (hybrid_quintic records an option beyond the road edge as keep).
+  for (int o : high->options) EXPECT_TRUE(o == 0 || o == 1) << o;
+  EXPECT_NE(std::count(high->options.begin(), high->options.end(), 0), 0);
 }
 
 std::string model_bytes(const Runner& runner) {
