@@ -1,4 +1,4 @@
-mthrl_add_test(cli_test SOURCES cli_test.cpp)
+mthrl_add_test(cli_test SOURCES cli_test.cpp doc_examples_test.cpp)
 # `mthrl train` / `mthrl eval` over the shipped method configs.
 mthrl_add_test(train_eval_test SOURCES train_eval_test.cpp)
 # Both run the real host binary, cli_test against the fixture plugins too.
