@@ -17,12 +17,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <random>
 #include <vector>
 
 #include "bench_support.hpp"
 #include "mthrl/env.hpp"
 #include "mthrl/policy.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "mthrl/scene_consumer.hpp"
 
 namespace {
@@ -30,12 +30,11 @@ namespace {
 using mthrl_bench::make;
 
 // A uniformly random option, and a distance uniform within its bounds.
-void random_action(const mthrl::HighActionSpace& space, std::mt19937_64& rng,
+void random_action(const mthrl::HighActionSpace& space, mthrl::rl::Rng& rng,
                    mthrl::HighAction& out) {
-  out.option =
-      std::uniform_int_distribution<int>(0, static_cast<int>(space.options.size()) - 1)(rng);
+  out.option = rng.uniform_int(static_cast<int>(space.options.size()));
   const mthrl::Bounds& bounds = space.options[out.option].params;
-  out.params.assign(1, std::uniform_real_distribution<double>(bounds.low[0], bounds.high[0])(rng));
+  out.params.assign(1, rng.uniform(bounds.low[0], bounds.high[0]));
 }
 
 void BM_PaperScenarioBuilds(benchmark::State& state) {
@@ -58,7 +57,7 @@ void BM_PaperScenarioBuilds(benchmark::State& state) {
   mthrl::HighActionSpace space;
   mthrl::HighAction action;
   mthrl::PolicyOutput out;
-  std::mt19937_64 rng(5);
+  mthrl::rl::Rng rng(5);
   std::int64_t builds = 0, ceres = 0;
   double build_seconds = 0, min_speed = 1e9;
   std::uint64_t episode = 0;

@@ -21,7 +21,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,6 +31,7 @@
 #include "mthrl/guidance.hpp"
 #include "mthrl/nn/mlp.hpp"
 #include "mthrl/nn/tape.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "support/thread_clock.hpp"
 
 namespace {
@@ -128,7 +128,7 @@ void BM_ActingShare(benchmark::State& state, const std::string& name, const std:
                       : make<mthrl::Guidance>(mthrl::PluginKind::kGuidance, name, yaml);
   const std::size_t s_size = env->spec().observation_size;
   const auto z_size = static_cast<int>(s_size + g->encoding_size());
-  std::mt19937_64 rng(1);
+  mthrl::rl::Rng rng(1);
   mthrl::nn::Mlp actor(mthrl::nn::MlpSpec{.widths = {z_size, 256, 128, 2},
                                           .output_activation = mthrl::nn::Activation::kTanh},
                        rng);

@@ -11,17 +11,17 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
-#include <random>
 #include <vector>
 
 #include "mthrl/nn/nn.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "train_shapes.hpp"
 
 namespace mthrl::nn::bench {
 namespace {
 
 Mlp make_actor(const std::vector<int>& widths) {
-  std::mt19937_64 rng(1);
+  rl::Rng rng(1);
   return Mlp(MlpSpec{.widths = widths,
                      .hidden_activation = Activation::kRelu,
                      .output_activation = Activation::kTanh},
@@ -29,10 +29,9 @@ Mlp make_actor(const std::vector<int>& widths) {
 }
 
 Matrix observation(int size) {
-  std::mt19937_64 rng(2);
-  std::uniform_real_distribution<float> u(-1, 1);
+  rl::Rng rng(2);
   Matrix x(1, size);
-  for (Eigen::Index i = 0; i < x.size(); ++i) x(0, i) = u(rng);
+  for (Eigen::Index i = 0; i < x.size(); ++i) x(0, i) = static_cast<float>(rng.uniform(-1, 1));
   return x;
 }
 

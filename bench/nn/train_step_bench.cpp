@@ -15,13 +15,13 @@
 
 #include <algorithm>
 #include <map>
-#include <random>
 
 #include "mthrl/nn/nn.hpp"
 #include "support/thread_clock.hpp"
 #include "train_shapes.hpp"
 #ifdef MTHRL_WITH_LIBTORCH
 #include "libtorch_step.hpp"
+#include "mthrl/rl/rng.hpp"
 #endif
 
 namespace mthrl::nn::bench {
@@ -29,10 +29,9 @@ namespace {
 
 using mthrl_bench::thread_seconds;
 
-Matrix uniform(int rows, int cols, std::mt19937_64& rng) {
-  std::uniform_real_distribution<float> u(-1, 1);
+Matrix uniform(int rows, int cols, rl::Rng& rng) {
   Matrix m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = u(rng);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1, 1));
   return m;
 }
 
@@ -45,7 +44,7 @@ struct Peaks {
 };
 
 Peaks measure_gemm_peaks() {
-  std::mt19937_64 rng(7);
+  rl::Rng rng(7);
   Peaks peaks;
   Tape tape;
   for (const int n : {256, 512}) {
@@ -80,7 +79,7 @@ Peaks measure_gemm_peaks() {
 }
 
 void mthrl_train_step(benchmark::State& state, std::vector<int> widths, int batch) {
-  std::mt19937_64 rng(1);
+  rl::Rng rng(1);
   Mlp net(MlpSpec{.widths = widths}, rng);
   Adam adam(net.parameters(), AdamOptions{.lr = LrSchedule::constant(1e-4)});
   const Matrix x = uniform(batch, widths.front(), rng);

@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "mthrl/config/schema.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/registry.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "mthrl/testing/straight_road_scene.hpp"
 
 namespace mthrl {
@@ -135,8 +135,7 @@ TEST_P(GuidanceReuse, ActionSpaceIntoAnUsedSpaceEqualsAFreshOne) {
 TEST_P(GuidanceReuse, UpdateAndEncodeEqualsUpdateThenEncode) {
   const auto g = make(GetParam());
   const bool one_option = GetParam().plugin == "continuous";
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> forward(0.5, 4.0), sideways(0.0, 0.45), turn(-0.05, 0.05);
+  rl::Rng rng(5);
   bool dropped = false, relabelled = false;
   for (int trial = 0; trial < 20; ++trial) {
     testing::StraightRoadScene scene = scene_at(100, 25);
@@ -144,9 +143,9 @@ TEST_P(GuidanceReuse, UpdateAndEncodeEqualsUpdateThenEncode) {
     MotionGuidance fused = separate;
     std::vector<float> z_separate(g->encoding_size()), z_fused(g->encoding_size());
     for (int step = 1; step <= 15; ++step) {
-      scene.ego_state().x += forward(rng);
-      scene.ego_state().y += sideways(rng);
-      scene.ego_state().heading = turn(rng);
+      scene.ego_state().x += rng.uniform(0.5, 4.0);
+      scene.ego_state().y += rng.uniform(0.0, 0.45);
+      scene.ego_state().heading = rng.uniform(-0.05, 0.05);
       scene.set_time(0.1 * step);
       scene.refresh_lanes();
       g->update(separate, scene);

@@ -9,11 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <random>
+#include <sstream>
 
 #include "mthrl/nn/adam.hpp"
 #include "mthrl/nn/mlp.hpp"
 #include "mthrl/nn/ops.hpp"
+#include "mthrl/rl/rng.hpp"
+#include "mthrl/rl/state_io.hpp"
 #include "random_matrix.hpp"
 
 namespace mthrl::nn {
@@ -50,7 +52,7 @@ class NnArchive : public ::testing::Test {
   }
 
   fs::path dir_;
-  std::mt19937_64 rng_{21};
+  rl::Rng rng_{21};
 };
 
 TEST_F(NnArchive, RoundTripIsBitExact) {
@@ -65,7 +67,7 @@ TEST_F(NnArchive, RoundTripIsBitExact) {
   out.add_matrix<double>("norm/mean", testing::random_matrix<double>(2, 3, rng_));
   out.write(dir_ / "net.nnar");
 
-  std::mt19937_64 other(99);
+  rl::Rng other(99);
   Mlp loaded(MlpSpec{.widths = {5, 7, 3}}, other);
   const ArchiveReader in = ArchiveReader::open(dir_ / "net.nnar");
   in.load_parameters("critic", loaded.parameters());
@@ -86,6 +88,16 @@ TEST_F(NnArchive, RoundTripIsBitExact) {
   EXPECT_EQ(again.bytes(), first.bytes());
 }
 
+// A net and its Adam as one object with state (rl/state_io.hpp).
+struct Trained {
+  Mlp& net;
+  Adam& adam;
+  void visit_state(rl::StateVisitor& v) {
+    v.parameters("net", net.parameters());
+    v.object("adam", adam);
+  }
+};
+
 TEST_F(NnArchive, AdamStateResumesBitExactly) {
   // Train 5 steps in one go, or 3, checkpoint, restore into fresh objects and train 2 more.
   const MlpSpec spec{.widths = {4, 6, 2}};
@@ -101,26 +113,23 @@ TEST_F(NnArchive, AdamStateResumesBitExactly) {
       adam.step();
     }
   };
-  std::mt19937_64 seed_a(1);
+  rl::Rng seed_a(1);
   Mlp straight(spec, seed_a);
   Adam straight_adam(straight.parameters(), options);
   train(straight, straight_adam, 5);
 
-  std::mt19937_64 seed_b(1);
+  rl::Rng seed_b(1);
   Mlp first(spec, seed_b);
   Adam first_adam(first.parameters(), options);
   train(first, first_adam, 3);
-  ArchiveWriter out;
-  out.add_parameters("net", first.parameters());
-  first_adam.save_state(out, "adam");
-  out.write(dir_ / "resume.nnar");
+  std::stringstream saved;
+  rl::write_state(Trained{first, first_adam}, saved);
 
-  std::mt19937_64 seed_c(2);
+  rl::Rng seed_c(2);
   Mlp resumed(spec, seed_c);
   Adam resumed_adam(resumed.parameters(), options);
-  const ArchiveReader in = ArchiveReader::open(dir_ / "resume.nnar");
-  in.load_parameters("net", resumed.parameters());
-  resumed_adam.load_state(in, "adam");
+  Trained into{resumed, resumed_adam};
+  rl::read_state(into, saved, "resume");
   EXPECT_EQ(resumed_adam.steps(), 3);
   EXPECT_EQ(resumed_adam.learning_rate(), first_adam.learning_rate());
   train(resumed, resumed_adam, 2);
@@ -198,8 +207,10 @@ TEST_F(NnArchive, ModelMismatchesLeaveTheModelUntouched) {
             "nn archive 'policy.nnar': entry 'actor/layer0.bias' is float32, expected int64");
 
   Adam adam(saved.parameters(), AdamOptions{});
-  EXPECT_EQ(error_of([&] { adam.load_state(in, "adam"); }),
-            "nn archive 'policy.nnar': missing entry 'adam/steps'");
+  std::stringstream empty;
+  rl::StateSaver().write(empty);
+  EXPECT_EQ(error_of([&] { rl::read_state(adam, empty, "adam state"); }),
+            "nn archive 'adam state': missing entry 'steps'");
 }
 
 TEST_F(NnArchive, DuplicateNamesAreRefusedWhenWriting) {

@@ -3,12 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
-#include <random>
 
+#include "mthrl/hash/fnv1a.hpp"
 #include "mthrl/nn/adam.hpp"
 #include "mthrl/nn/mlp.hpp"
 #include "mthrl/nn/ops.hpp"
 #include "mthrl/nn/target_update.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "random_matrix.hpp"
 
 namespace mthrl::nn {
@@ -16,19 +17,16 @@ namespace {
 
 // FNV-1a over the bytes of every parameter.
 std::uint64_t hash_of(const ParameterList<float>& parameters) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;
+  std::uint64_t hash = hash::kFnv1aBasis;
   for (const Parameter* p : parameters) {
-    const auto* bytes = reinterpret_cast<const unsigned char*>(p->value.data());
-    for (std::size_t i = 0; i < sizeof(float) * p->value.size(); ++i) {
-      hash = (hash ^ bytes[i]) * 0x100000001b3ull;
-    }
+    hash = hash::fnv1a(p->value.data(), sizeof(float) * p->value.size(), hash);
   }
   return hash;
 }
 
 // A few TD3-like updates: critic regression, actor through the frozen critic, Polyak targets.
 std::uint64_t short_training_run(std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
+  rl::Rng rng(seed);
   Mlp actor(MlpSpec{.widths = {6, 32, 2}, .output_activation = Activation::kTanh}, rng);
   Mlp critic(MlpSpec{.widths = {8, 32, 1}}, rng);
   Mlp critic_target = critic;

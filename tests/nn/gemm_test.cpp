@@ -14,9 +14,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <random>
 #include <vector>
 
+#include "mthrl/rl/rng.hpp"
 #include "products.hpp"
 #include "random_matrix.hpp"
 
@@ -57,7 +57,7 @@ struct Case {
 constexpr int kPad = 3;  // extra columns of every stored matrix
 
 template <typename T>
-void check(const Case<T>& c, std::mt19937_64& rng) {
+void check(const Case<T>& c, rl::Rng& rng) {
   SCOPED_TRACE(::testing::Message()
                << c.m << "x" << c.n << "x" << c.k << (c.layout == ALayout::kColumns ? " A^T" : "")
                << (c.b_transposed ? " B^T" : "") << (c.epilogue.accumulate ? " +=" : " =")
@@ -114,7 +114,7 @@ void check(const Case<T>& c, std::mt19937_64& rng) {
 template <typename T>
 class NnGemm : public ::testing::Test {
  protected:
-  std::mt19937_64 rng_{11};
+  rl::Rng rng_{11};
 };
 using Scalars = ::testing::Types<float, double>;
 TYPED_TEST_SUITE(NnGemm, Scalars);

@@ -7,11 +7,11 @@
 
 #include <cmath>
 #include <functional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "mthrl/nn/ops.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "random_matrix.hpp"
 
 namespace mthrl::nn::testing {
@@ -37,7 +37,7 @@ inline void expect_gradients_match(const std::vector<ParameterD*>& inputs, const
     return graph(vars);
   };
   const VarD out = record();
-  std::mt19937_64 rng(99);
+  rl::Rng rng(99);
   const MatrixD weights = random_matrix<double>(out.rows(), out.cols(), rng);
   for (ParameterD* p : inputs) p->zero_grad();
   tape.backward(out, weights);

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "mthrl/nn/ops.hpp"
+#include "mthrl/rl/rng.hpp"
 
 namespace mthrl::nn {
 namespace {
@@ -24,12 +24,12 @@ TEST(NnMlpSpec, ErrorsNameTheFieldAndTheValue) {
       (MlpSpec{.widths = {4, 2}, .output_init = {InitKind::kXavierUniform, 0}}.is_valid(&error)));
   EXPECT_EQ(error, "output_init.gain must be finite and > 0, got 0");
   EXPECT_TRUE((MlpSpec{.widths = {4, 2}}.is_valid(nullptr)));
-  std::mt19937_64 rng(1);
+  rl::Rng rng(1);
   EXPECT_THROW(Mlp(MlpSpec{.widths = {4, 0, 2}}, rng), std::invalid_argument);
 }
 
 TEST(NnMlp, LayersNamesAndShapes) {
-  std::mt19937_64 rng(1);
+  rl::Rng rng(1);
   Mlp net(MlpSpec{.widths = {42, 256, 128, 2}}, rng);
   EXPECT_EQ(net.num_layers(), 3);
   EXPECT_EQ(net.input_size(), 42);
@@ -44,7 +44,7 @@ TEST(NnMlp, LayersNamesAndShapes) {
 }
 
 TEST(NnMlp, ForwardIsTheLayersComposed) {
-  std::mt19937_64 rng(2);
+  rl::Rng rng(2);
   Mlp net(MlpSpec{.widths = {3, 4, 2}, .output_activation = Activation::kTanh}, rng);
   net.bias(0).value.setConstant(0.1f);
   const Matrix x = Matrix::Ones(2, 3);
@@ -57,7 +57,7 @@ TEST(NnMlp, ForwardIsTheLayersComposed) {
 }
 
 TEST(NnMlp, CopiesAreDeepAndIndependent) {
-  std::mt19937_64 rng(3);
+  rl::Rng rng(3);
   Mlp net(MlpSpec{.widths = {3, 4, 2}}, rng);
   Mlp target = net;
   EXPECT_EQ(target.weight(0).value, net.weight(0).value);
@@ -68,9 +68,9 @@ TEST(NnMlp, CopiesAreDeepAndIndependent) {
 }
 
 TEST(NnMlp, SameSeedSameWeightsOtherSeedOthers) {
-  std::mt19937_64 a(5);
-  std::mt19937_64 b(5);
-  std::mt19937_64 c(6);
+  rl::Rng a(5);
+  rl::Rng b(5);
+  rl::Rng c(6);
   const MlpSpec spec{.widths = {5, 6, 3}};
   const Mlp x(spec, a);
   const Mlp y(spec, b);
@@ -80,7 +80,7 @@ TEST(NnMlp, SameSeedSameWeightsOtherSeedOthers) {
 }
 
 TEST(NnInit, OrthogonalHasOrthonormalColumnsOrRowsTimesGain) {
-  std::mt19937_64 rng(7);
+  rl::Rng rng(7);
   for (const auto& [rows, cols] : {std::pair{64, 16}, {16, 64}, {32, 32}}) {
     MatrixR<double> w(rows, cols);
     initialize(w, Init{InitKind::kOrthogonal, 2.0}, rng);
@@ -92,7 +92,7 @@ TEST(NnInit, OrthogonalHasOrthonormalColumnsOrRowsTimesGain) {
 }
 
 TEST(NnInit, XavierStaysInsideItsBound) {
-  std::mt19937_64 rng(8);
+  rl::Rng rng(8);
   MatrixR<double> w(100, 50);
   initialize(w, Init{InitKind::kXavierUniform, 1.5}, rng);
   const double bound = 1.5 * std::sqrt(6.0 / 150.0);
@@ -102,7 +102,7 @@ TEST(NnInit, XavierStaysInsideItsBound) {
 }
 
 TEST(NnInit, HeNormalHasItsStandardDeviation) {
-  std::mt19937_64 rng(9);
+  rl::Rng rng(9);
   MatrixR<double> w(256, 256);
   initialize(w, Init{InitKind::kHeNormal, 1.0}, rng);
   const double std = std::sqrt((w.array() - w.mean()).square().mean());
@@ -112,7 +112,7 @@ TEST(NnInit, HeNormalHasItsStandardDeviation) {
 }
 
 TEST(NnInit, ZerosAndNames) {
-  std::mt19937_64 rng(1);
+  rl::Rng rng(1);
   Matrix w = Matrix::Ones(3, 3);
   initialize(w, Init{InitKind::kZeros, 1.0}, rng);
   EXPECT_TRUE(w.isZero());

@@ -6,6 +6,7 @@
 
 #include "gradient_check.hpp"
 #include "mthrl/nn/mlp.hpp"
+#include "mthrl/rl/rng.hpp"
 
 namespace mthrl::nn::testing {
 namespace {
@@ -19,7 +20,7 @@ class NnOpGradient : public ::testing::Test {
     return &params_.back();
   }
 
-  std::mt19937_64 rng_{7};
+  rl::Rng rng_{7};
   std::deque<ParameterD> params_;
 };
 
@@ -175,7 +176,7 @@ TEST_F(NnOpGradient, TanhSquashing) {
 TEST_F(NnOpGradient, WholeMlp) {
   for (const Activation hidden : {Activation::kTanh, Activation::kRelu, Activation::kLeakyRelu}) {
     SCOPED_TRACE(std::string(to_string(hidden)));
-    std::mt19937_64 rng(3);
+    rl::Rng rng(3);
     BasicMlp<double> net(MlpSpec{.widths = {5, 7, 6, 3},
                                  .hidden_activation = hidden,
                                  .output_activation = Activation::kTanh},
@@ -195,7 +196,7 @@ TEST_F(NnOpGradient, WholeMlp) {
 
 TEST_F(NnOpGradient, ActorThroughCritic) {
   // The TD3/P-AC actor loss: -mean Q(s, mu(s)), with everything trainable.
-  std::mt19937_64 rng(5);
+  rl::Rng rng(5);
   BasicMlp<double> actor(MlpSpec{.widths = {4, 6, 2}, .output_activation = Activation::kTanh}, rng);
   BasicMlp<double> critic(MlpSpec{.widths = {6, 8, 1}}, rng);
   ParameterD* s = input(3, 4);

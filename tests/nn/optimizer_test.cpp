@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "mthrl/nn/adam.hpp"
 #include "mthrl/nn/grad_clip.hpp"
 #include "mthrl/nn/sgd.hpp"

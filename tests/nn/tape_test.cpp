@@ -3,11 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "mthrl/nn/adam.hpp"
 #include "mthrl/nn/mlp.hpp"
 #include "mthrl/nn/ops.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "random_matrix.hpp"
 
 namespace mthrl::nn {
@@ -17,7 +16,7 @@ Matrix filled(int rows, int cols, float value) { return Matrix::Constant(rows, c
 
 // An actor feeding a critic, as in the TD3 / P-AC actor update.
 struct ActorCritic {
-  std::mt19937_64 rng{11};
+  rl::Rng rng{11};
   Mlp actor{MlpSpec{.widths = {3, 8, 2}, .output_activation = Activation::kTanh}, rng};
   Mlp critic{MlpSpec{.widths = {5, 8, 1}}, rng};
   Matrix states = testing::random_matrix(4, 3, rng);
@@ -136,7 +135,7 @@ TEST(NnTape, ParameterGradientsAccumulateUntilZeroed) {
 // The float layer gradients of a batch and widths past one SIMD tile (16 floats with AVX-512),
 // on the GEMM paths, against the products written out: x^T dy, dy w^T and the column sums of dy.
 TEST(NnTape, WideLinearGradientsAreTheLayerProducts) {
-  std::mt19937_64 rng(3);
+  rl::Rng rng(3);
   Parameter x("x", 37, 35);
   Parameter w("w", 35, 20);
   Parameter b("b", 1, 20);

@@ -23,11 +23,9 @@ TEST(RlExperience, TwoStepReturnsReachTheBufferAndStateRoundTrips) {
   t1.terminated = true;
   a.add(t0, act);
   EXPECT_EQ(a.stored(), 0);  // waiting for its second step
-  StateWriter w;
-  a.save_state(w, "exp");
   std::stringstream stream;
-  w.write(stream);
-  b.load_state(StateReader::read(stream, "test"), "exp");
+  write_state(a, stream);
+  read_state(b, stream, "test");
   a.add(t1, act);
   b.add(t1, act);
   EXPECT_EQ(a.observed(), 2);

@@ -65,11 +65,9 @@ TEST(RlNStep, StateRoundTripKeepsPendingTransitions) {
   const auto ignore = [](const NStep::Item&) {};
   a.push(step(0, 1.0), ignore);
   a.push(step(1, 2.0), ignore);
-  StateWriter w;
-  a.save_state(w, "nstep");
   std::stringstream stream;
-  w.write(stream);
-  b.load_state(StateReader::read(stream, "test"), "nstep");
+  write_state(a, stream);
+  read_state(b, stream, "test");
   double ra = 0, rb = 0;
   a.push(step(2, 3.0), [&](const NStep::Item& t) { ra = t.reward; });
   b.push(step(2, 3.0), [&](const NStep::Item& t) { rb = t.reward; });

@@ -82,12 +82,11 @@ TEST(RlReplayBuffer, RejectsBadShapesAndEmptySampling) {
 TEST(RlReplayBuffer, StateRoundTripGivesTheSameSamples) {
   ReplayBuffer buffer(2, 1, 8);
   for (int i = 0; i < 13; ++i) add_numbered(buffer, i);
-  StateWriter w;
-  buffer.save_state(w, "replay");
   std::stringstream stream;
-  w.write(stream);
+  write_state(buffer, stream);
+  const std::string saved = stream.str();
   ReplayBuffer restored(2, 1, 8);
-  restored.load_state(StateReader::read(stream, "test"), "replay");
+  read_state(restored, stream, "test");
   add_numbered(buffer, 13);  // both continue from the same write position
   add_numbered(restored, 13);
   Rng r1(5), r2(5);
@@ -99,9 +98,8 @@ TEST(RlReplayBuffer, StateRoundTripGivesTheSameSamples) {
   EXPECT_EQ(b1.steps, b2.steps);
 
   ReplayBuffer smaller(2, 1, 4);
-  std::stringstream again;
-  w.write(again);
-  EXPECT_THROW(smaller.load_state(StateReader::read(again, "test"), "replay"), nn::ArchiveError);
+  std::stringstream again(saved);
+  EXPECT_THROW(read_state(smaller, again, "test"), nn::ArchiveError);
 }
 
 }  // namespace

@@ -100,13 +100,11 @@ TEST(RolloutBuffer, RejectsWrongSizesAndOverflow) {
 TEST(RolloutBuffer, SaveLoadRoundTripsAPartialRollout) {
   RolloutBuffer a = filled();
   a.compute_gae(0.5, 0.5);
-  StateWriter w;
-  a.save_state(w, "rollout");
   std::stringstream stream;
-  w.write(stream);
-  const StateReader r = StateReader::read(stream, "test");
+  write_state(a, stream);
+  const std::string saved = stream.str();
   RolloutBuffer b(2, 1, 8);
-  b.load_state(r, "rollout");
+  read_state(b, stream, "test");
   ASSERT_EQ(b.size(), 5);
   RolloutBatch x, y;
   const std::vector<int> rows = {0, 1, 2, 3, 4};
@@ -115,7 +113,8 @@ TEST(RolloutBuffer, SaveLoadRoundTripsAPartialRollout) {
   EXPECT_TRUE(x.observation == y.observation && x.action == y.action && x.log_prob == y.log_prob &&
               x.advantage == y.advantage);
   RolloutBuffer other(2, 1, 4);
-  EXPECT_THROW(other.load_state(r, "rollout"), nn::ArchiveError);
+  std::stringstream again(saved);
+  EXPECT_THROW(read_state(other, again, "test"), nn::ArchiveError);
 }
 
 }  // namespace

@@ -39,11 +39,9 @@ TEST(RlRunningMeanStd, StateRoundTrip) {
   RunningMeanStd a(2), b(2);
   a.update(std::vector<float>{1, 2});
   a.update(std::vector<float>{3, -2});
-  StateWriter w;
-  a.save_state(w, "norm");
   std::stringstream stream;
-  w.write(stream);
-  b.load_state(StateReader::read(stream, "test"), "norm");
+  write_state(a, stream);
+  read_state(b, stream, "test");
   EXPECT_EQ(b.count(), 2);
   EXPECT_EQ(a.mean(), b.mean());
   EXPECT_EQ(a.variance(), b.variance());

@@ -15,9 +15,11 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "mthrl/config/schema.hpp"
 #include "mthrl/plugin.hpp"
@@ -81,6 +83,18 @@ std::unique_ptr<P> resume(std::unique_ptr<P> policy, std::unique_ptr<P> into) {
   return into;
 }
 
+// What `policy` does greedily at `observation`, as bytes: its option, parameters, continuous
+// action and Q values.
+inline std::string greedy_bytes(Policy& policy, std::span<const float> observation) {
+  PolicyOutput out;
+  policy.act(observation, ActMode::kGreedy, out);
+  std::string bytes(reinterpret_cast<const char*>(&out.option), sizeof out.option);
+  for (const std::vector<double>* v : {&out.params, &out.continuous, &out.q_values}) {
+    bytes.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double));
+  }
+  return bytes;
+}
+
 // The raw bytes of every parameter of `net` (an nn::Mlp or anything with parameters()).
 template <typename Net>
 std::string parameter_bytes(const Net& net) {
@@ -110,6 +124,15 @@ inline void use_small_actor_critic(rl::ActorCriticOptions& options) {
   options.replay.batch_size = 64;
   options.replay.buffer_size = 20'000;
   options.replay.train.start = 500;
+}
+
+// Sizes `options` for the state tests: nets [4], batches of 8 from 64 replay rows after a
+// 16-step warm-up, so that a trained learner's state is a few kilobytes.
+inline void use_tiny_actor_critic(rl::ActorCriticOptions& options) {
+  options.actor.widths = options.critic.widths = {4};
+  options.replay.batch_size = 8;
+  options.replay.buffer_size = 64;
+  options.replay.train.start = 16;
 }
 
 // `steps` exploring steps from the problem's seed 1, then the mean greedy return from rest at

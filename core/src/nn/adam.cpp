@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mthrl/rl/state_io.hpp"
 #include "option_checks.hpp"
 
 namespace mthrl::nn {
@@ -13,10 +14,6 @@ namespace {
 
 template <typename T>
 using Chunk = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>>;
-
-std::string moment_name(std::string_view prefix, char moment, std::size_t i) {
-  return fmt::format("{}/{}/{}", prefix, moment, i);
-}
 
 }  // namespace
 
@@ -73,31 +70,10 @@ void BasicAdam<T>::update(std::size_t index, T rate, std::int64_t update) {
 }
 
 template <typename T>
-void BasicAdam<T>::save_rule_state(ArchiveWriter& out, std::string_view prefix) const {
+void BasicAdam<T>::visit_rule_state(rl::StateVisitor& v) {
   for (std::size_t i = 0; i < m_.size(); ++i) {
-    out.add_matrix<T>(moment_name(prefix, 'm', i), m_[i]);
-    out.add_matrix<T>(moment_name(prefix, 'v', i), v_[i]);
-  }
-}
-
-template <typename T>
-void BasicAdam<T>::check_rule_state(const ArchiveReader& in, std::string_view prefix) const {
-  for (std::size_t i = 0; i < m_.size(); ++i) {
-    in.check_matrix<T>(moment_name(prefix, 'm', i), m_[i].rows(), m_[i].cols());
-    in.check_matrix<T>(moment_name(prefix, 'v', i), v_[i].rows(), v_[i].cols());
-  }
-  if (in.contains(moment_name(prefix, 'm', m_.size()))) {
-    throw ArchiveError(in.source(), fmt::format("'{}' holds Adam state for more than the {} "
-                                                "parameters of this optimiser",
-                                                prefix, m_.size()));
-  }
-}
-
-template <typename T>
-void BasicAdam<T>::load_rule_state(const ArchiveReader& in, std::string_view prefix) {
-  for (std::size_t i = 0; i < m_.size(); ++i) {
-    in.read_matrix<T>(moment_name(prefix, 'm', i), m_[i]);
-    in.read_matrix<T>(moment_name(prefix, 'v', i), v_[i]);
+    v.matrix(fmt::format("m/{}", i), m_[i]);
+    v.matrix(fmt::format("v/{}", i), v_[i]);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <iterator>
 #include <limits>
 
+#include "mthrl/hash/fnv1a.hpp"
 #include "mthrl/io/atomic_file.hpp"
 
 namespace mthrl::nn {
@@ -42,15 +43,6 @@ const char* kind_name(std::uint8_t kind) {
 }
 
 std::size_t element_size(std::uint8_t kind) { return kind == kFloat32 ? 4 : 8; }
-
-std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  for (const char c : bytes) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
 
 template <typename U>
 void append(std::string& out, U value) {
@@ -117,7 +109,7 @@ std::string ArchiveWriter::bytes() const {
   append(out, count_);
   append(out, static_cast<std::uint64_t>(payload_.size()));
   out += payload_;
-  append(out, fnv1a(out));
+  append(out, hash::fnv1a(out));
   return out;
 }
 
@@ -170,7 +162,7 @@ ArchiveReader::ArchiveReader(std::string bytes, std::string source)
                      size - expected, expected));
   }
   const auto stored = load<std::uint64_t>(bytes_, expected - kChecksumSize);
-  if (stored != fnv1a(std::string_view(bytes_).substr(0, expected - kChecksumSize))) {
+  if (stored != hash::fnv1a(std::string_view(bytes_).substr(0, expected - kChecksumSize))) {
     fail("checksum mismatch: the file is corrupt");
   }
   // The checksum held, so a bad entry table means a writer bug; check bounds all the same.
@@ -222,13 +214,20 @@ const ArchiveReader::Entry& ArchiveReader::find(std::string_view name) const {
 }
 
 template <typename T>
-void ArchiveReader::check_matrix(std::string_view name, Eigen::Index rows,
-                                 Eigen::Index cols) const {
+std::pair<Eigen::Index, Eigen::Index> ArchiveReader::matrix_shape(std::string_view name) const {
   const Entry& e = find(name);
   if (e.kind != kind_of<T>()) {
     fail(fmt::format("entry '{}' is {}, expected {}", name, kind_name(e.kind),
                      kind_name(kind_of<T>())));
   }
+  return {e.rows, e.cols};
+}
+
+template <typename T>
+void ArchiveReader::check_matrix(std::string_view name, Eigen::Index rows,
+                                 Eigen::Index cols) const {
+  const Entry& e = find(name);
+  matrix_shape<T>(name);
   if (e.rows != rows || e.cols != cols) {
     fail(fmt::format("entry '{}' is {} in the file, the model has {}", name, shape(e.rows, e.cols),
                      shape(static_cast<int>(rows), static_cast<int>(cols))));
@@ -236,11 +235,15 @@ void ArchiveReader::check_matrix(std::string_view name, Eigen::Index rows,
 }
 
 template <typename T>
-void ArchiveReader::read_matrix(std::string_view name, MatrixR<T>& out) const {
+void ArchiveReader::read_matrix(std::string_view name, MatrixRef<T> out) const {
   check_matrix<T>(name, out.rows(), out.cols());
-  // An empty matrix may have no buffer at all, and memcpy from or to null is undefined.
-  if (out.size() > 0) {
-    std::memcpy(out.data(), bytes_.data() + find(name).offset, sizeof(T) * out.size());
+  // Row by row: a block's rows need not be contiguous. An empty row may have no buffer at all,
+  // and memcpy from or to null is undefined.
+  const char* from = bytes_.data() + find(name).offset;
+  const std::size_t row_bytes = sizeof(T) * static_cast<std::size_t>(out.cols());
+  if (row_bytes == 0) return;
+  for (Eigen::Index i = 0; i < out.rows(); ++i, from += row_bytes) {
+    std::memcpy(out.row(i).data(), from, row_bytes);
   }
 }
 
@@ -270,12 +273,14 @@ void ArchiveReader::load_parameters(std::string_view group,
     read_matrix<T>(expected[i], parameters[i]->value);
 }
 
-#define MTHRL_NN_INSTANTIATE(T)                                                              \
-  template void ArchiveWriter::add_matrix<T>(std::string, ConstMatrixRef<T>);                \
-  template void ArchiveWriter::add_parameters<T>(std::string_view, const ParameterList<T>&); \
-  template void ArchiveReader::read_matrix<T>(std::string_view, MatrixR<T>&) const;          \
-  template void ArchiveReader::check_matrix<T>(std::string_view, Eigen::Index, Eigen::Index) \
-      const;                                                                                 \
+#define MTHRL_NN_INSTANTIATE(T)                                                                   \
+  template void ArchiveWriter::add_matrix<T>(std::string, ConstMatrixRef<T>);                     \
+  template void ArchiveWriter::add_parameters<T>(std::string_view, const ParameterList<T>&);      \
+  template void ArchiveReader::read_matrix<T>(std::string_view, MatrixRef<T>) const;              \
+  template std::pair<Eigen::Index, Eigen::Index> ArchiveReader::matrix_shape<T>(std::string_view) \
+      const;                                                                                      \
+  template void ArchiveReader::check_matrix<T>(std::string_view, Eigen::Index, Eigen::Index)      \
+      const;                                                                                      \
   template void ArchiveReader::load_parameters<T>(std::string_view, const ParameterList<T>&) const;
 MTHRL_NN_INSTANTIATE(float)
 MTHRL_NN_INSTANTIATE(double)

@@ -3,7 +3,6 @@
 #include <Eigen/QR>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -12,28 +11,16 @@
 namespace mthrl::nn {
 namespace {
 
-// Uniform in (0, 1): the top 53 bits of one draw, never exactly 0 (log below) or 1.
-double uniform_open(std::mt19937_64& rng) {
-  return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
-}
-
-// Standard normal by Box-Muller, one pair of uniforms per deviate (no cached state).
-double standard_normal(std::mt19937_64& rng) {
-  const double u1 = uniform_open(rng);
-  const double u2 = uniform_open(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
-Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
+Eigen::MatrixXd gaussian(Eigen::Index rows, Eigen::Index cols, rl::Rng& rng) {
   Eigen::MatrixXd m(rows, cols);
   // Row by row so that the stream order does not depend on Eigen's storage order.
   for (Eigen::Index i = 0; i < rows; ++i) {
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = standard_normal(rng);
+    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = rng.normal();
   }
   return m;
 }
 
-Eigen::MatrixXd orthogonal(Eigen::Index rows, Eigen::Index cols, std::mt19937_64& rng) {
+Eigen::MatrixXd orthogonal(Eigen::Index rows, Eigen::Index cols, rl::Rng& rng) {
   // QR of a tall Gaussian matrix; the sign fix makes Q uniformly distributed (Mezzadri 2007).
   const bool wide = cols > rows;
   const Eigen::Index tall = wide ? cols : rows;
@@ -59,7 +46,7 @@ constexpr std::array<std::pair<InitKind, std::string_view>, 4> kNames = {{
 }  // namespace
 
 template <typename T>
-void initialize(MatrixR<T>& weight, const Init& init, std::mt19937_64& rng) {
+void initialize(MatrixR<T>& weight, const Init& init, rl::Rng& rng) {
   const Eigen::Index fan_in = weight.rows();
   const Eigen::Index fan_out = weight.cols();
   switch (init.kind) {
@@ -70,7 +57,7 @@ void initialize(MatrixR<T>& weight, const Init& init, std::mt19937_64& rng) {
       const double a = init.gain * std::sqrt(6.0 / static_cast<double>(fan_in + fan_out));
       for (Eigen::Index i = 0; i < fan_in; ++i) {
         for (Eigen::Index j = 0; j < fan_out; ++j) {
-          weight(i, j) = static_cast<T>(a * (2.0 * uniform_open(rng) - 1.0));
+          weight(i, j) = static_cast<T>(rng.uniform(-a, a));
         }
       }
       return;
@@ -93,7 +80,7 @@ std::optional<InitKind> parse_init(std::string_view name) {
   return detail::value_in<InitKind>(kNames, name);
 }
 
-template void initialize(MatrixR<float>&, const Init&, std::mt19937_64&);
-template void initialize(MatrixR<double>&, const Init&, std::mt19937_64&);
+template void initialize(MatrixR<float>&, const Init&, rl::Rng&);
+template void initialize(MatrixR<double>&, const Init&, rl::Rng&);
 
 }  // namespace mthrl::nn

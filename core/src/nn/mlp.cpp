@@ -41,7 +41,7 @@ bool MlpSpec::is_valid(std::string* error) const {
 }
 
 template <typename T>
-BasicMlp<T>::BasicMlp(const MlpSpec& spec, std::mt19937_64& rng) : spec_(spec) {
+BasicMlp<T>::BasicMlp(const MlpSpec& spec, rl::Rng& rng) : spec_(spec) {
   std::string error;
   if (!spec.is_valid(&error)) throw std::invalid_argument("nn::MlpSpec: " + error);
   const int layers = static_cast<int>(spec.widths.size()) - 1;

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "mthrl/rl/state_io.hpp"
+
 namespace mthrl::nn {
 
 template <typename T>
@@ -31,20 +33,9 @@ void BasicOptimizer<T>::zero_grad() {
 }
 
 template <typename T>
-void BasicOptimizer<T>::save_state(ArchiveWriter& out, std::string_view prefix) const {
-  out.add_int(fmt::format("{}/steps", prefix), steps_);
-  save_rule_state(out, prefix);
-}
-
-template <typename T>
-void BasicOptimizer<T>::load_state(const ArchiveReader& in, std::string_view prefix) {
-  const std::int64_t steps = in.read_int(fmt::format("{}/steps", prefix));
-  if (steps < 0) {
-    throw ArchiveError(in.source(), fmt::format("entry '{}/steps' is negative", prefix));
-  }
-  check_rule_state(in, prefix);
-  load_rule_state(in, prefix);
-  steps_ = steps;
+void BasicOptimizer<T>::visit_state(rl::StateVisitor& v) {
+  v.integer("steps", steps_);
+  visit_rule_state(v);
 }
 
 template class BasicOptimizer<float>;

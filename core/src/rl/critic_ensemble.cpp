@@ -8,7 +8,7 @@
 namespace mthrl::rl {
 
 CriticEnsemble::CriticEnsemble(int count, const nn::MlpSpec& spec, const nn::AdamOptions& adam,
-                               std::mt19937_64& init, double grad_clip)
+                               Rng& init, double grad_clip)
     : grad_clip_(static_cast<float>(grad_clip)) {
   if (count < 1) throw std::invalid_argument("rl::CriticEnsemble: count must be >= 1");
   if (spec.widths.empty() || spec.widths.back() != 1) {
@@ -67,22 +67,13 @@ void CriticEnsemble::sync_targets(const TargetSync& sync, std::int64_t update) {
   }
 }
 
-void CriticEnsemble::save_state(StateWriter& out, const std::string& prefix) const {
+void CriticEnsemble::visit_state(StateVisitor& v) {
   for (int i = 0; i < count(); ++i) {
-    const std::string q = prefix + "/q" + std::to_string(i);
-    out.archive().add_parameters(q, online_[i].parameters());
-    out.archive().add_parameters(q + "_target", target_[i].parameters());
+    const std::string q = "q" + std::to_string(i);
+    v.parameters(q, online_[i].parameters());
+    v.parameters(q + "_target", target_[i].parameters());
   }
-  adam_->save_state(out.archive(), prefix + "/adam");
-}
-
-void CriticEnsemble::load_state(const StateReader& in, const std::string& prefix) {
-  for (int i = 0; i < count(); ++i) {
-    const std::string q = prefix + "/q" + std::to_string(i);
-    in.archive().load_parameters(q, online_[i].parameters());
-    in.archive().load_parameters(q + "_target", target_[i].parameters());
-  }
-  adam_->load_state(in.archive(), prefix + "/adam");
+  v.object("adam", *adam_);
 }
 
 }  // namespace mthrl::rl

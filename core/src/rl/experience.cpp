@@ -36,18 +36,11 @@ void Experience::sample(int batch_size, ReplayBatch& batch) {
   buffer_.sample(batch_size, rng_, batch);
 }
 
-void Experience::save_state(StateWriter& out, const std::string& prefix) const {
-  buffer_.save_state(out, prefix + "/replay");
-  n_step_.save_state(out, prefix + "/n_step");
-  out.add_rng(prefix + "/rng", rng_);
-  out.add_int(prefix + "/observed", observed_);
-}
-
-void Experience::load_state(const StateReader& in, const std::string& prefix) {
-  buffer_.load_state(in, prefix + "/replay");
-  n_step_.load_state(in, prefix + "/n_step");
-  in.read_rng(prefix + "/rng", rng_);
-  observed_ = in.read_int(prefix + "/observed");
+void Experience::visit_state(StateVisitor& v) {
+  v.object("replay", buffer_);
+  v.object("n_step", n_step_);
+  v.rng("rng", rng_);
+  v.integer("observed", observed_);
 }
 
 }  // namespace mthrl::rl

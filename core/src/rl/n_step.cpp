@@ -60,53 +60,22 @@ void NStep::pop_front() {
   if (count_ == 0) episode_ended_ = false;
 }
 
-void NStep::save_state(StateWriter& out, const std::string& prefix) const {
-  out.add_int(prefix + "/count", count_);
-  out.add_int(prefix + "/ended", episode_ended_ ? 1 : 0);
-  for (int i = 0; i < count_; ++i) {
-    const Item& t = at(i);
-    const std::string p = fmt::format("{}/{}/", prefix, i);
-    using Row = nn::ConstMatrixMap<float>;
-    const auto row = [](const std::vector<float>& v) {
-      return Row(v.data(), 1, static_cast<Eigen::Index>(v.size()));
-    };
-    out.archive().add_matrix<float>(p + "observation", row(t.observation));
-    out.archive().add_matrix<float>(p + "action", row(t.action));
-    out.archive().add_matrix<float>(p + "next_observation", row(t.next_observation));
-    out.add_int(p + "option", t.option);
-    out.add_real(p + "reward", t.reward);
-    out.add_int(p + "flags", (t.terminated ? 1 : 0) | (t.truncated ? 2 : 0));
-    out.add_int(p + "steps", t.steps);
-  }
-}
-
-void NStep::load_state(const StateReader& in, const std::string& prefix) {
-  const std::int64_t count = in.read_int(prefix + "/count");
-  if (count < 0 || count >= n_) {
-    throw nn::ArchiveError(in.archive().source(),
-                           fmt::format("n-step '{}': {} pending for n = {}", prefix, count, n_));
-  }
-  head_ = 0;
-  count_ = static_cast<int>(count);
-  episode_ended_ = in.read_int(prefix + "/ended") != 0;
-  nn::Matrix m;
-  const auto read_row = [&](const std::string& name, std::vector<float>& v) {
-    m.resize(1, static_cast<Eigen::Index>(v.size()));
-    in.archive().read_matrix<float>(name, m);
-    std::copy(m.data(), m.data() + m.size(), v.begin());
-  };
-  for (int i = 0; i < count_; ++i) {
-    Item& t = ring_[i];
-    const std::string p = fmt::format("{}/{}/", prefix, i);
-    read_row(p + "observation", t.observation);
-    read_row(p + "action", t.action);
-    read_row(p + "next_observation", t.next_observation);
-    t.option = static_cast<int>(in.read_int(p + "option"));
-    t.reward = in.read_real(p + "reward");
-    const std::int64_t flags = in.read_int(p + "flags");
-    t.terminated = (flags & 1) != 0;
-    t.truncated = (flags & 2) != 0;
-    t.steps = static_cast<int>(in.read_int(p + "steps"));
+void NStep::visit_state(StateVisitor& v) {
+  v.integer("head", head_, 0, n_ - 1);
+  v.integer("count", count_, 0, n_ - 1);  // a full ring has been emitted
+  v.flag("ended", episode_ended_);
+  // Every slot, pending or not: each has a fixed shape, so no field depends on another.
+  for (int i = 0; i < n_; ++i) {
+    Item& t = ring_[static_cast<std::size_t>(i)];
+    const std::string p = fmt::format("{}/", i);
+    v.values(p + "observation", t.observation);
+    v.integer(p + "option", t.option, -1);
+    v.values(p + "action", t.action);
+    v.real(p + "reward", t.reward);
+    v.values(p + "next_observation", t.next_observation);
+    v.flag(p + "terminated", t.terminated);
+    v.flag(p + "truncated", t.truncated);
+    v.integer(p + "steps", t.steps, 1);
   }
 }
 

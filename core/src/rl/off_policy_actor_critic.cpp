@@ -25,7 +25,7 @@ void OffPolicyActorCritic::setup(const PolicySetup& setup) {
   action_size_ = static_cast<int>(setup.continuous.size());
   const int obs = static_cast<int>(setup.observation_size);
   // The actor draws its initial weights first, then the critics: one stream, fixed order.
-  std::mt19937_64 init(derive_seed(setup.seed, "init"));
+  Rng init(derive_seed(setup.seed, "init"));
   actor_.emplace(actor_spec(obs, action_size_), init);
   actor_adam_ = std::make_unique<nn::Adam>(actor_->parameters(), options_.actor_adam);
   critics_ = std::make_unique<CriticEnsemble>(
@@ -143,31 +143,24 @@ double OffPolicyActorCritic::actor_step(
 
 void OffPolicyActorCritic::save_state(std::ostream& out) const {
   require_setup("save_state");
-  StateWriter w;
-  w.archive().add_parameters("actor", actor_->parameters());
-  actor_adam_->save_state(w.archive(), "actor_adam");
-  critics_->save_state(w, "critics");
-  replay_->save_state(w, "replay");
-  w.add_rng("rng/explore", explore_rng_);
-  w.add_rng("rng/replay", replay_rng_);
-  w.add_int("observed", observed_);
-  w.add_int("critic_updates", critic_updates_);
-  save_more(w);
-  w.write(out);
+  write_state(*this, out);
 }
 
 void OffPolicyActorCritic::load_state(std::istream& in) {
   require_setup("load_state");
-  const StateReader r = StateReader::read(in, name_ + " state");
-  r.archive().load_parameters("actor", actor_->parameters());
-  actor_adam_->load_state(r.archive(), "actor_adam");
-  critics_->load_state(r, "critics");
-  replay_->load_state(r, "replay");
-  r.read_rng("rng/explore", explore_rng_);
-  r.read_rng("rng/replay", replay_rng_);
-  observed_ = r.read_int("observed");
-  critic_updates_ = r.read_int("critic_updates");
-  load_more(r);
+  read_state(*this, in, name_ + " state");
+}
+
+void OffPolicyActorCritic::visit_state(StateVisitor& v) {
+  v.parameters("actor", actor_->parameters());
+  v.object("actor_adam", *actor_adam_);
+  v.object("critics", *critics_);
+  v.object("replay", *replay_);
+  v.rng("rng/explore", explore_rng_);
+  v.rng("rng/replay", replay_rng_);
+  v.integer("observed", observed_);
+  v.integer("critic_updates", critic_updates_);
+  visit_more(v);
 }
 
 }  // namespace mthrl::rl

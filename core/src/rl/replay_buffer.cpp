@@ -81,29 +81,10 @@ void ReplayBuffer::sample(int batch_size, Rng& rng, ReplayBatch& batch) const {
   }
 }
 
-void ReplayBuffer::save_state(StateWriter& out, const std::string& prefix) const {
-  out.archive().add_matrix<float>(prefix + "/rows", rows_.topRows(size_));
-  out.add_int(prefix + "/size", size_);
-  out.add_int(prefix + "/next", next_);
-  out.add_int(prefix + "/capacity", capacity());
-}
-
-void ReplayBuffer::load_state(const StateReader& in, const std::string& prefix) {
-  const std::int64_t capacity = in.read_int(prefix + "/capacity");
-  const std::int64_t size = in.read_int(prefix + "/size");
-  const std::int64_t next = in.read_int(prefix + "/next");
-  if (capacity != this->capacity() || size < 0 || size > capacity || next < 0 || next >= capacity) {
-    throw nn::ArchiveError(in.archive().source(),
-                           fmt::format("replay '{}': saved capacity {} (size {}, next {}) does "
-                                       "not fit this buffer of capacity {}",
-                                       prefix, capacity, size, next, this->capacity()));
-  }
-  nn::Matrix filled(size, rows_.cols());
-  in.archive().read_matrix<float>(prefix + "/rows", filled);
-  rows_.setZero();
-  rows_.topRows(size) = filled;
-  size_ = size;
-  next_ = next;
+void ReplayBuffer::visit_state(StateVisitor& v) {
+  v.constant("capacity", capacity());
+  v.rows("rows", rows_, size_);
+  v.integer("next", next_, 0, capacity() - 1);
 }
 
 }  // namespace mthrl::rl

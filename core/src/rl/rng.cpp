@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "mthrl/hash/fnv1a.hpp"
+
 namespace mthrl::rl {
 
 namespace {
@@ -16,19 +18,10 @@ std::uint64_t splitmix64(std::uint64_t& x) {
   return z ^ (z >> 31);
 }
 
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 }  // namespace
 
 std::uint64_t derive_seed(std::uint64_t seed, std::string_view stream) {
-  std::uint64_t x = seed ^ fnv1a(stream);
+  std::uint64_t x = seed ^ hash::fnv1a(stream);
   splitmix64(x);  // one round to separate nearby seeds before the output round
   return splitmix64(x);
 }

@@ -81,33 +81,11 @@ void RolloutBuffer::gather(std::span<const int> rows, RolloutBatch& batch) const
   }
 }
 
-void RolloutBuffer::save_state(StateWriter& out, const std::string& prefix) const {
-  out.archive().add_matrix<float>(prefix + "/observation", observation_.topRows(size_));
-  out.archive().add_matrix<float>(prefix + "/action", action_.topRows(size_));
-  out.archive().add_matrix<float>(prefix + "/scalars", scalars_.topRows(size_));
-  out.add_int(prefix + "/size", size_);
-  out.add_int(prefix + "/capacity", capacity());
-}
-
-void RolloutBuffer::load_state(const StateReader& in, const std::string& prefix) {
-  const std::int64_t capacity = in.read_int(prefix + "/capacity");
-  const std::int64_t size = in.read_int(prefix + "/size");
-  if (capacity != this->capacity() || size < 0 || size > capacity) {
-    throw nn::ArchiveError(in.archive().source(),
-                           fmt::format("rollout '{}': saved capacity {} (size {}) does not fit "
-                                       "this buffer of capacity {}",
-                                       prefix, capacity, size, this->capacity()));
-  }
-  // Read everything before writing anything, so that a failed load leaves the buffer as it was.
-  nn::Matrix observation(size, observation_.cols()), action(size, action_.cols()),
-      scalars(size, kColumns);
-  in.archive().read_matrix<float>(prefix + "/observation", observation);
-  in.archive().read_matrix<float>(prefix + "/action", action);
-  in.archive().read_matrix<float>(prefix + "/scalars", scalars);
-  observation_.topRows(size) = observation;
-  action_.topRows(size) = action;
-  scalars_.topRows(size) = scalars;
-  size_ = static_cast<int>(size);
+void RolloutBuffer::visit_state(StateVisitor& v) {
+  v.constant("capacity", capacity());
+  v.rows("observation", observation_, size_);
+  v.rows("action", action_, size_);
+  v.rows("scalars", scalars_, size_);
 }
 
 }  // namespace mthrl::rl

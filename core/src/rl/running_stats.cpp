@@ -71,21 +71,10 @@ void RunningMeanStd::normalize(std::span<const float> x, std::span<float> out,
   }
 }
 
-void RunningMeanStd::save_state(StateWriter& out, const std::string& prefix) const {
-  using Row = nn::ConstMatrixMap<double>;
-  const auto n = static_cast<Eigen::Index>(mean_.size());
-  out.add_int(prefix + "/count", count_);
-  out.archive().add_matrix<double>(prefix + "/mean", Row(mean_.data(), 1, n));
-  out.archive().add_matrix<double>(prefix + "/m2", Row(m2_.data(), 1, n));
-}
-
-void RunningMeanStd::load_state(const StateReader& in, const std::string& prefix) {
-  nn::MatrixR<double> mean(1, size()), m2(1, size());
-  in.archive().read_matrix<double>(prefix + "/mean", mean);
-  in.archive().read_matrix<double>(prefix + "/m2", m2);
-  count_ = in.read_int(prefix + "/count");
-  std::copy(mean.data(), mean.data() + size(), mean_.begin());
-  std::copy(m2.data(), m2.data() + size(), m2_.begin());
+void RunningMeanStd::visit_state(StateVisitor& v) {
+  v.integer("count", count_);
+  v.values("mean", mean_);
+  v.values("m2", m2_);
 }
 
 }  // namespace mthrl::rl

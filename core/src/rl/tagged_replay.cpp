@@ -38,12 +38,4 @@ void TaggedReplay::sample(int batch_size, Rng& rng, TaggedBatch& batch) const {
   }
 }
 
-void TaggedReplay::save_state(StateWriter& out, const std::string& prefix) const {
-  buffer_.save_state(out, prefix);
-}
-
-void TaggedReplay::load_state(const StateReader& in, const std::string& prefix) {
-  buffer_.load_state(in, prefix);
-}
-
 }  // namespace mthrl::rl

@@ -47,66 +47,64 @@ F field_value(double stored, int vehicle, const char* name, int lanes) {
   }
 }
 
-}  // namespace
+// The stored form of an EnvState: its vehicles as a table, one row per vehicle and one column
+// per Vehicle field (Vehicle::for_each_field's order), and its other fields in place.
+struct StoredState {
+  int lanes;
+  Table vehicles;
+  EnvState& state;
 
-void write_env_state(const EnvState& state, int lanes, std::ostream& out) {
-  const auto count = static_cast<Eigen::Index>(state.vehicles.size());
-  Table table(count, field_count());
-  for (Eigen::Index i = 0; i < count; ++i) {
+  void visit_state(mthrl::rl::StateVisitor& v) {
+    v.constant("highway/lanes", lanes);
+    v.table("highway/vehicle_table", vehicles);
+    v.real("highway/time", state.time);
+    v.integer("highway/frames", state.frames);
+    v.integer("highway/steps", state.steps);
+    v.real("highway/last_command/acceleration", state.last_command.acceleration);
+    v.real("highway/last_command/steering", state.last_command.steering);
+  }
+};
+
+Table vehicle_table(const std::vector<Vehicle>& vehicles) {
+  Table table(static_cast<Eigen::Index>(vehicles.size()), field_count());
+  for (Eigen::Index i = 0; i < table.rows(); ++i) {
     int column = 0;
     Vehicle::for_each_field(
-        state.vehicles[static_cast<std::size_t>(i)],
+        vehicles[static_cast<std::size_t>(i)],
         [&](const char*, const auto& field) { table(i, column++) = static_cast<double>(field); });
   }
-  mthrl::rl::StateWriter w;
-  w.add_int("highway/lanes", lanes);
-  w.add_int("highway/fields", table.cols());
-  w.add_int("highway/vehicles", count);
-  w.archive().add_matrix<double>("highway/vehicle_table", table);
-  w.add_real("highway/time", state.time);
-  w.add_int("highway/frames", state.frames);
-  w.add_int("highway/steps", state.steps);
-  w.add_real("highway/last_command/acceleration", state.last_command.acceleration);
-  w.add_real("highway/last_command/steering", state.last_command.steering);
-  w.write(out);
+  return table;
 }
 
-EnvState read_env_state(std::istream& in, int lanes) {
-  const mthrl::rl::StateReader r = mthrl::rl::StateReader::read(in, kSource);
-  const std::int64_t saved_lanes = r.read_int("highway/lanes");
-  if (saved_lanes != lanes) {
-    throw mthrl::nn::ArchiveError(
-        kSource,
-        fmt::format("the state is of a {}-lane road, this env has {} lanes", saved_lanes, lanes));
+std::vector<Vehicle> vehicles_of(const Table& table, int lanes) {
+  if (table.rows() < 1) {
+    throw mthrl::nn::ArchiveError(kSource, "the state holds no vehicle (the ego is missing)");
   }
-  const std::int64_t fields = r.read_int("highway/fields");
-  if (fields != field_count()) {
-    throw mthrl::nn::ArchiveError(
-        kSource, fmt::format("the state holds {} fields per vehicle, this build has {}", fields,
-                             field_count()));
-  }
-  const std::int64_t count = r.read_int("highway/vehicles");
-  if (count < 1) {
-    throw mthrl::nn::ArchiveError(kSource, fmt::format("the state holds {} vehicles", count));
-  }
-  Table table(count, fields);
-  r.archive().read_matrix<double>("highway/vehicle_table", table);
-
-  EnvState state;
-  state.vehicles.resize(static_cast<std::size_t>(count));
-  for (Eigen::Index i = 0; i < count; ++i) {
+  std::vector<Vehicle> vehicles(static_cast<std::size_t>(table.rows()));
+  for (Eigen::Index i = 0; i < table.rows(); ++i) {
     int column = 0;
     Vehicle::for_each_field(
-        state.vehicles[static_cast<std::size_t>(i)], [&](const char* name, auto& field) {
+        vehicles[static_cast<std::size_t>(i)], [&](const char* name, auto& field) {
           using F = std::remove_reference_t<decltype(field)>;
           field = field_value<F>(table(i, column++), static_cast<int>(i), name, lanes);
         });
   }
-  state.time = r.read_real("highway/time");
-  state.frames = r.read_int("highway/frames");
-  state.steps = r.read_int("highway/steps");
-  state.last_command.acceleration = r.read_real("highway/last_command/acceleration");
-  state.last_command.steering = r.read_real("highway/last_command/steering");
+  return vehicles;
+}
+
+}  // namespace
+
+void write_env_state(const EnvState& state, int lanes, std::ostream& out) {
+  // The saver only reads the fields it is given.
+  mthrl::rl::write_state(
+      StoredState{lanes, vehicle_table(state.vehicles), const_cast<EnvState&>(state)}, out);
+}
+
+EnvState read_env_state(std::istream& in, int lanes) {
+  EnvState state;
+  StoredState stored{lanes, Table(0, field_count()), state};
+  mthrl::rl::read_state(stored, in, kSource);
+  state.vehicles = vehicles_of(stored.vehicles, lanes);
   return state;
 }
 

@@ -22,13 +22,14 @@ struct EnvState {
   mthrl::driving::BicycleCommand last_command;
 };
 
-// Writes `state` as one framed rl::StateWriter archive; `lanes` records the road it belongs to.
+// Writes `state` as one framed state archive (rl::write_state); `lanes` records its road.
 void write_env_state(const EnvState& state, int lanes, std::ostream& out);
 
-// Reads what write_env_state wrote. Throws nn::ArchiveError, naming "highway env state" and the
-// problem, for a truncated or corrupt stream, a state of a road with another lane count, another
-// build's vehicle fields, or a field value the simulation cannot hold (a lane off the road, a
-// flag other than 0/1).
+// Reads what write_env_state wrote, into a new EnvState: the env it belongs to changes only once
+// this returns. Throws nn::ArchiveError, naming "highway env state" and the problem, for a
+// truncated or corrupt stream, a state of a road with another lane count, another build's
+// vehicle fields, or a field value the simulation cannot hold (a lane off the road, a flag other
+// than 0/1).
 EnvState read_env_state(std::istream& in, int lanes);
 
 }  // namespace highway

@@ -10,6 +10,7 @@
 
 #include "environment.hpp"
 #include "mthrl/nn/archive.hpp"
+#include "support/state_testing.hpp"
 #include "test_scenes.hpp"
 
 namespace highway {
@@ -122,14 +123,18 @@ TEST(HighwayEnvState, BadStatesAreErrorsThatChangeNothing) {
   trace(env, 0, 2);
   const std::string before = saved(env);
 
-  std::string corrupt = good;
-  corrupt[corrupt.size() / 2] ^= 0x40;
-  EXPECT_NE(load_error(env, good.substr(0, good.size() / 2)), "") << "truncated";
-  EXPECT_NE(load_error(env, corrupt), "") << "one flipped bit";
+  // Cut at every byte, every byte flipped, each entry missing, one entry more: the env's state
+  // and observation stay as they were (support/state_testing.hpp).
+  EXPECT_TRUE(mthrl::testing::bad_states_change_nothing(env, good, "highway env state", [&] {
+    std::vector<double> obs(env.spec().observation_size);
+    env.observe(obs);
+    return std::string(reinterpret_cast<const char*>(obs.data()), obs.size() * sizeof(double));
+  }));
+  load(env, before);
   EXPECT_NE(load_error(env, "not a state"), "");
 
   HighwayEnvironment four_lanes(highway_config("lanes: 4"));
-  EXPECT_NE(load_error(four_lanes, good).find("the state is of a 3-lane road, this env has 4"),
+  EXPECT_NE(load_error(four_lanes, good).find("entry 'highway/lanes' is 3 in the state, 4 in"),
             std::string::npos);
 
   Vehicle off_road;

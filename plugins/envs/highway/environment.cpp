@@ -52,7 +52,7 @@ HighwayEnvironment::HighwayEnvironment(const HighwayConfig& config)
 }
 
 void HighwayEnvironment::reset(std::uint64_t seed) {
-  random_.seed(seed);
+  random_ = mthrl::rl::Rng(seed);
   sim_.reset(
       config_.scenario == Scenario::kPaper
           ? spawn_paper(sim_.road(), config_.paper_traffic, config_.ego, random_)

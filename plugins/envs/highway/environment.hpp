@@ -9,8 +9,8 @@
 #include "env_config.hpp"
 #include "highway_scene.hpp"
 #include "mthrl/env.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "policy_clock.hpp"
-#include "random.hpp"
 #include "simulation.hpp"
 
 namespace highway {
@@ -41,7 +41,7 @@ class HighwayEnvironment final : public mthrl::Env {
   Simulation sim_;
   PolicyClock clock_;
   HighwayScene scene_;
-  Random random_;
+  mthrl::rl::Rng random_;
   mthrl::driving::BicycleCommand last_command_;
   std::int64_t steps_ = 0;
   std::int64_t max_steps_;  // truncation: ceil(duration * policy_frequency)

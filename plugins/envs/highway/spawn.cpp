@@ -29,7 +29,7 @@ Vehicle make_ego(const Road& road, int lane, double s, double speed, const EgoMo
 }
 
 // An IDMVehicle as its constructor and randomize_behavior() make it.
-Vehicle make_idm(const Road& road, int lane, double s, double speed, Random& random) {
+Vehicle make_idm(const Road& road, int lane, double s, double speed, mthrl::rl::Rng& random) {
   Vehicle v;
   road.lane(lane).position(s, 0, &v.x, &v.y);
   v.heading = road.lane(lane).heading();
@@ -67,7 +67,7 @@ int capacity_of(const std::vector<Segment>& segments, double spacing) {
 // m centres at least `spacing` apart, uniform over the configurations of the segments laid end
 // to end (order statistics of m uniforms, shifted by i * spacing).
 std::vector<double> place_in_segments(int m, const std::vector<Segment>& segments, double spacing,
-                                      Random& random) {
+                                      mthrl::rl::Rng& random) {
   double free = 0;
   for (const Segment& s : segments) free += s.length();
   std::vector<double> u(static_cast<std::size_t>(m));
@@ -106,7 +106,7 @@ int PaperTraffic::max_vehicle_count(int lanes) const {
 }
 
 std::vector<Vehicle> spawn_highway_env(const Road& road, const HighwayEnvTraffic& t,
-                                       const EgoModel& ego_model, Random& random) {
+                                       const EgoModel& ego_model, mthrl::rl::Rng& random) {
   const int lanes = road.lane_count();
   const double lane_factor = std::exp(-5.0 / 40 * lanes);
   std::vector<Vehicle> vehicles;
@@ -120,11 +120,11 @@ std::vector<Vehicle> spawn_highway_env(const Road& road, const HighwayEnvTraffic
     }
     return s + offset * random.uniform(0.9, 1.1);
   };
-  const int ego_lane = t.initial_lane >= 0 ? t.initial_lane : random.index(lanes);
+  const int ego_lane = t.initial_lane >= 0 ? t.initial_lane : random.uniform_int(lanes);
   vehicles.push_back(make_ego(road, ego_lane, next_s(ego_lane, t.ego_speed, t.ego_spacing),
                               t.ego_speed, ego_model));
   for (int i = 0; i < t.vehicles_count; ++i) {
-    const int lane = random.index(lanes);
+    const int lane = random.uniform_int(lanes);
     const double limit = road.lane(lane).speed_limit();
     const double speed = random.uniform(0.7 * limit, 0.8 * limit);
     const double s = next_s(lane, speed, 1 / t.vehicles_density);
@@ -136,12 +136,12 @@ std::vector<Vehicle> spawn_highway_env(const Road& road, const HighwayEnvTraffic
 }
 
 std::vector<Vehicle> spawn_paper(const Road& road, const PaperTraffic& t, const EgoModel& ego_model,
-                                 Random& random) {
+                                 mthrl::rl::Rng& random) {
   const int lanes = road.lane_count();
   const double spacing = kLength + t.min_gap;
   // The window starts at s = kLength so every vehicle is on the road (s >= 0).
   const double lo = kLength, ego_s = kLength + t.spawn_behind, hi = ego_s + t.spawn_ahead;
-  const int ego_lane = random.index(lanes);
+  const int ego_lane = random.uniform_int(lanes);
   std::vector<Vehicle> vehicles;
   vehicles.push_back(
       make_ego(road, ego_lane, ego_s, random.uniform(t.speed_min, t.speed_max), ego_model));
@@ -164,7 +164,7 @@ std::vector<Vehicle> spawn_paper(const Road& road, const PaperTraffic& t, const 
     }
     if (open.empty()) break;
     ++count[static_cast<std::size_t>(
-        open[static_cast<std::size_t>(random.index(static_cast<int>(open.size())))])];
+        open[static_cast<std::size_t>(random.uniform_int(static_cast<int>(open.size())))])];
   }
   // Positions per lane, then speeds; vehicles listed lane by lane, rear to front.
   for (int lane = 0; lane < lanes; ++lane) {

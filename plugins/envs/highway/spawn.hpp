@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "random.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "road.hpp"
 #include "vehicle.hpp"
 
@@ -52,8 +52,8 @@ struct EgoModel {
 
 // The ego (index 0, a plain vehicle) followed by IDM vehicles, lanes and directions set.
 std::vector<Vehicle> spawn_highway_env(const Road& road, const HighwayEnvTraffic& traffic,
-                                       const EgoModel& ego, Random& random);
+                                       const EgoModel& ego, mthrl::rl::Rng& random);
 std::vector<Vehicle> spawn_paper(const Road& road, const PaperTraffic& traffic, const EgoModel& ego,
-                                 Random& random);
+                                 mthrl::rl::Rng& random);
 
 }  // namespace highway

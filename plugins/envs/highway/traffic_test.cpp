@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "random.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "simulation.hpp"
 #include "test_scenes.hpp"
 
@@ -45,13 +45,13 @@ TEST(HighwayEgoQuirk, EgoWithTargetSpeedAllowsCutIn) { EXPECT_TRUE(cuts_in_front
 // same front/rear as highway-env's list-order scan for every vehicle, lane and point.
 TEST(HighwayLaneOccupancy, SortedIndexMatchesListOrderScan) {
   const Road road = three_lanes();
-  Random random(42);
+  mthrl::rl::Rng random(42);
   for (int scene = 0; scene < 50; ++scene) {
     std::vector<Vehicle> vehicles;
     for (int i = 0; i < 40; ++i) {
       Vehicle v;
-      v.x = 5.0 * random.index(20);  // many equal s
-      v.y = random.uniform(-3, 11);  // some between lanes, some off the road
+      v.x = 5.0 * random.uniform_int(20);  // many equal s
+      v.y = random.uniform(-3, 11);        // some between lanes, some off the road
       place_vehicle(road, &v);
       vehicles.push_back(v);
     }
@@ -59,7 +59,7 @@ TEST(HighwayLaneOccupancy, SortedIndexMatchesListOrderScan) {
     occupancy.rebuild(road, vehicles);
     for (int lane = 0; lane < 3; ++lane) {
       for (int self = -1; self < 40; ++self) {
-        const double s = self >= 0 ? occupancy.local(lane, self).s : 5.0 * random.index(20);
+        const double s = self >= 0 ? occupancy.local(lane, self).s : 5.0 * random.uniform_int(20);
         const Neighbours fast = occupancy.around_s(lane, s, self);
         const Neighbours scan = occupancy.around_s_by_scan(lane, s, self);
         ASSERT_EQ(fast.front, scan.front) << "scene " << scene << " lane " << lane;
@@ -72,10 +72,10 @@ TEST(HighwayLaneOccupancy, SortedIndexMatchesListOrderScan) {
 // Dense, crash-prone traffic: the sweep and the all-pairs loop must give identical episodes.
 TEST(HighwayCollisions, SweepMatchesAllPairs) {
   const Road road = three_lanes();
-  Random random(7);
+  mthrl::rl::Rng random(7);
   std::vector<Vehicle> vehicles;
   for (int i = 0; i < 60; ++i) {
-    Vehicle v = on_lane(road, random.index(3), 8.0 * i + random.uniform(0, 3),
+    Vehicle v = on_lane(road, random.uniform_int(3), 8.0 * i + random.uniform(0, 3),
                         random.uniform(5, 35), i > 0);
     v.timer = random.uniform(0, 1);
     v.heading = random.uniform(-0.2, 0.2);

@@ -10,7 +10,7 @@ void DqnPolicy::setup(const PolicySetup& setup) {
   if (setup.options < 1) throw std::invalid_argument("dqn: needs discrete options (options >= 1)");
   if (setup.observation_size < 1) throw std::invalid_argument("dqn: empty observation");
   options_count_ = setup.options;
-  std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));
+  rl::Rng init(rl::derive_seed(setup.seed, "init"));
   const QNetworkSpec spec{static_cast<int>(setup.observation_size), setup.options, options_.hidden,
                           options_.activation, options_.dueling};
   q_.emplace(spec, init);
@@ -124,25 +124,21 @@ UpdateStats DqnPolicy::update() {
 
 void DqnPolicy::save_state(std::ostream& out) const {
   require_setup("save_state");
-  rl::StateWriter w;
-  w.archive().add_parameters("q", q_->parameters());
-  w.archive().add_parameters("q_target", q_target_->parameters());
-  adam_->save_state(w.archive(), "adam");
-  experience_->save_state(w, "experience");
-  w.add_rng("rng/explore", explore_);
-  w.add_int("updates", updates_);
-  w.write(out);
+  rl::write_state(*this, out);
 }
 
 void DqnPolicy::load_state(std::istream& in) {
   require_setup("load_state");
-  const rl::StateReader r = rl::StateReader::read(in, "dqn state");
-  r.archive().load_parameters("q", q_->parameters());
-  r.archive().load_parameters("q_target", q_target_->parameters());
-  adam_->load_state(r.archive(), "adam");
-  experience_->load_state(r, "experience");
-  r.read_rng("rng/explore", explore_);
-  updates_ = r.read_int("updates");
+  rl::read_state(*this, in, "dqn state");
+}
+
+void DqnPolicy::visit_state(rl::StateVisitor& v) {
+  v.parameters("q", q_->parameters());
+  v.parameters("q_target", q_target_->parameters());
+  v.object("adam", *adam_);
+  v.object("experience", *experience_);
+  v.rng("rng/explore", explore_);
+  v.integer("updates", updates_);
 }
 
 }  // namespace mthrl::dqn

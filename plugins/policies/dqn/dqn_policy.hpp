@@ -44,6 +44,9 @@ class DqnPolicy : public Policy, public TargetPolicy {
   void load_state(std::istream& in) override;
   // The target network's greedy option argmax_k Q_target(s, k) and its value.
   void target_decide(const nn::Matrix& observations, TargetDecisions& out) override;
+  // State fields (rl/state_io.hpp): "q", "q_target", "adam", "experience", "rng/explore",
+  // "updates".
+  void visit_state(rl::StateVisitor& v);
 
   // y = r + gamma^steps (1 - d) Q_target(s', argmax_k Q(s', k))   (double_q; else max_k Q_target)
   void compute_targets(const rl::ReplayBatch& batch, nn::Matrix& targets);

@@ -7,6 +7,7 @@
 #include "dqn_policy.hpp"
 #include "mthrl/config/error.hpp"
 #include "support/policy_testing.hpp"
+#include "support/state_testing.hpp"
 
 namespace mthrl::dqn {
 namespace {
@@ -169,6 +170,20 @@ TEST(PolicyDqn, SaveLoadContinueIsBitIdenticalToUninterrupted) {
   }
   // Networks, Adam moments, replay, RNG, counters.
   EXPECT_TRUE(testing::same_state(*straight, *resumed));
+}
+
+// A damaged state (cut at any byte, a flipped bit, an entry missing or extra) does not load and
+// leaves the learner as it was: same state, same greedy actions (support/state_testing.hpp).
+TEST(PolicyDqn, BadStatesChangeNothing) {
+  const std::string yaml =
+      "{q: {hidden: [4]}, batch_size: 8, buffer_size: 64, n_step: 2, train: {start: 16}}";
+  auto source = make(yaml, 3, 3, 7);
+  run_bandit(*source, 0, 40);
+  auto target = make(yaml, 3, 3, 999);
+  run_bandit(*target, 0, 20);
+  EXPECT_TRUE(testing::bad_states_change_nothing(
+      *target, testing::state_of(*source), "dqn state",
+      [&] { return testing::greedy_bytes(*target, context(1)); }));
 }
 
 TEST(PolicyDqn, HardTargetUpdatesCopyEveryPeriod) {

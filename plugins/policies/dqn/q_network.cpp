@@ -16,7 +16,7 @@ nn::MlpSpec layers(std::vector<int> widths, nn::Activation hidden, nn::Activatio
 
 }  // namespace
 
-QNetwork::QNetwork(const QNetworkSpec& spec, std::mt19937_64& rng) : dueling_(spec.dueling) {
+QNetwork::QNetwork(const QNetworkSpec& spec, rl::Rng& rng) : dueling_(spec.dueling) {
   std::vector<int> widths = {spec.observation_size};
   widths.insert(widths.end(), spec.hidden.begin(), spec.hidden.end());
   if (!dueling_) {

@@ -3,10 +3,10 @@
 // (Wang et al. 2016): a shared trunk, a value head V(s) and an advantage head A(s, k), combined as
 // Q(s, k) = V(s) + A(s, k) - mean_j A(s, j). Copying it makes a target network.
 
-#include <random>
 #include <vector>
 
 #include "mthrl/nn/nn.hpp"
+#include "mthrl/rl/rng.hpp"
 
 namespace mthrl::dqn {
 
@@ -21,7 +21,7 @@ struct QNetworkSpec {
 class QNetwork {
  public:
   // Throws std::invalid_argument for an unbuildable spec.
-  QNetwork(const QNetworkSpec& spec, std::mt19937_64& rng);
+  QNetwork(const QNetworkSpec& spec, rl::Rng& rng);
   QNetwork(const QNetwork& other);
   QNetwork& operator=(const QNetwork& other);
 

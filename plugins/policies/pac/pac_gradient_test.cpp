@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "inverting_gradients.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "pac_test_support.hpp"
 
 namespace mthrl::pac {
@@ -52,7 +53,7 @@ rl::ReplayBatch tiny_batch() {
 // Swaps a policy's nets for linear ones with the tiny weights (targets too).
 struct LinearPac {
   explicit LinearPac(const std::string& architecture) : policy(tiny(architecture)) {
-    std::mt19937_64 rng(0);
+    rl::Rng rng(0);
     nn::MlpSpec a{.widths = {1, 2}, .output_activation = nn::Activation::kTanh};
     nn::MlpSpec q{.widths = {3, 2}};
     policy->actor_target() = nn::Mlp(a, rng);

@@ -33,7 +33,7 @@ void PacPolicy::setup(const PolicySetup& setup) {
   const int obs = static_cast<int>(setup.observation_size);
   const nn::Activation out =
       options_.bounds == BoundMode::kTanh ? nn::Activation::kTanh : nn::Activation::kIdentity;
-  std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));
+  rl::Rng init(rl::derive_seed(setup.seed, "init"));
   actor_.emplace(network(obs, options_.actor_hidden, space_.size(), options_.activation, out),
                  init);
   critic_.emplace(network(obs + space_.size(), options_.critic_hidden, setup.options,
@@ -194,31 +194,24 @@ UpdateStats PacPolicy::update() {
 
 void PacPolicy::save_state(std::ostream& out) const {
   require_setup("save_state");
-  rl::StateWriter w;
-  w.archive().add_parameters("actor", actor_->parameters());
-  w.archive().add_parameters("critic", critic_->parameters());
-  w.archive().add_parameters("actor_target", actor_target_->parameters());
-  w.archive().add_parameters("critic_target", critic_target_->parameters());
-  actor_adam_->save_state(w.archive(), "actor_adam");
-  critic_adam_->save_state(w.archive(), "critic_adam");
-  experience_->save_state(w, "experience");
-  w.add_rng("rng/explore", explore_);
-  w.add_int("updates", updates_);
-  w.write(out);
+  rl::write_state(*this, out);
 }
 
 void PacPolicy::load_state(std::istream& in) {
   require_setup("load_state");
-  const rl::StateReader r = rl::StateReader::read(in, "pac state");
-  r.archive().load_parameters("actor", actor_->parameters());
-  r.archive().load_parameters("critic", critic_->parameters());
-  r.archive().load_parameters("actor_target", actor_target_->parameters());
-  r.archive().load_parameters("critic_target", critic_target_->parameters());
-  actor_adam_->load_state(r.archive(), "actor_adam");
-  critic_adam_->load_state(r.archive(), "critic_adam");
-  experience_->load_state(r, "experience");
-  r.read_rng("rng/explore", explore_);
-  updates_ = r.read_int("updates");
+  rl::read_state(*this, in, "pac state");
+}
+
+void PacPolicy::visit_state(rl::StateVisitor& v) {
+  v.parameters("actor", actor_->parameters());
+  v.parameters("critic", critic_->parameters());
+  v.parameters("actor_target", actor_target_->parameters());
+  v.parameters("critic_target", critic_target_->parameters());
+  v.object("actor_adam", *actor_adam_);
+  v.object("critic_adam", *critic_adam_);
+  v.object("experience", *experience_);
+  v.rng("rng/explore", explore_);
+  v.integer("updates", updates_);
 }
 
 }  // namespace mthrl::pac

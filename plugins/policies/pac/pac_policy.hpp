@@ -50,6 +50,9 @@ class PacPolicy : public Policy, public TargetPolicy {
   // pi^h_*: option argmax_k Q_*(s, k, x_*(s)), the parameters x_*(s) of every option, and that
   // maximum as the value.
   void target_decide(const nn::Matrix& observations, TargetDecisions& out) override;
+  // State fields (rl/state_io.hpp): the nets and their targets, both Adams, "experience",
+  // "rng/explore", "updates".
+  void visit_state(rl::StateVisitor& v);
 
   // y = r + gamma^steps (1 - d) max_k Q_target(s', k, x_target(s')).
   void compute_targets(const rl::ReplayBatch& batch, nn::Matrix& targets);

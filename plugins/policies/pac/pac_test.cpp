@@ -6,6 +6,7 @@
 
 #include "mthrl/config/error.hpp"
 #include "pac_test_support.hpp"
+#include "support/state_testing.hpp"
 
 namespace mthrl::pac {
 namespace {
@@ -120,6 +121,21 @@ TEST(PolicyPac, SaveLoadContinueIsBitIdenticalToUninterrupted) {
             testing::parameter_bytes(resumed->critic_target()));
   // Networks, targets, Adam moments, replay, RNG, counters.
   EXPECT_TRUE(testing::same_state(*straight, *resumed));
+}
+
+// A damaged state (cut at any byte, a flipped bit, an entry missing or extra) does not load and
+// leaves the learner as it was: same state, same greedy actions (support/state_testing.hpp).
+TEST(PolicyPac, BadStatesChangeNothing) {
+  const std::string yaml =
+      "{actor: {hidden: [4]}, critic: {hidden: [4]}, batch_size: 8, buffer_size: 64, "
+      "train: {start: 16}}";
+  auto source = make_pac(yaml, bandit_setup(7));
+  run_bandit(*source, 0, 40);
+  auto target = make_pac(yaml, bandit_setup(999));
+  run_bandit(*target, 0, 20);
+  EXPECT_TRUE(testing::bad_states_change_nothing(
+      *target, testing::state_of(*source), "pac state",
+      [&] { return testing::greedy_bytes(*target, context(1)); }));
 }
 
 TEST(PolicyPac, RejectsBadSetupAndConfig) {

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "mthrl/rl/net_keys.hpp"
-#include "mthrl/rl/state_io.hpp"
 #include "ppo_loss.hpp"
 
 namespace mthrl::ppo {
@@ -30,7 +29,7 @@ void PpoLearner::setup(const PolicySetup& setup) {
   scaling_ = rl::ActionScaling(setup.continuous);
   action_size_ = static_cast<int>(setup.continuous.size());
   const int obs = static_cast<int>(setup.observation_size);
-  std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));
+  rl::Rng init(rl::derive_seed(setup.seed, "init"));
   actor_.emplace(rl::sized_network(options_.actor, obs, action_size_, nn::Activation::kTanh), init);
   critic_.emplace(rl::sized_network(options_.critic, obs, 1, nn::Activation::kIdentity), init);
   log_std_ = nn::Parameter("log_std", 1, action_size_);
@@ -165,38 +164,26 @@ PpoLosses PpoLearner::train_minibatch(const rl::RolloutBatch& batch) {
 
 void PpoLearner::save_state(std::ostream& out) const {
   if (!actor_) throw std::logic_error("ppo: save_state() before setup()");
-  rl::StateWriter w;
-  w.archive().add_parameters("actor", actor_->parameters());
-  w.archive().add_parameters("critic", critic_->parameters());
-  w.archive().add_matrix<float>("log_std", log_std_.value);
-  adam_->save_state(w.archive(), "adam");
-  rollout_->save_state(w, "rollout");
-  w.add_rng("rng/explore", explore_rng_);
-  w.add_rng("rng/shuffle", shuffle_rng_);
-  w.add_int("observed", observed_);
-  w.add_int("updates", updates_);
-  w.archive().add_matrix<float>("sample",
-                                Eigen::Map<const nn::Matrix>(sample_.data(), 1, action_size_));
-  w.add_int("has_sample", has_sample_ ? 1 : 0);
-  w.write(out);
+  rl::write_state(*this, out);
 }
 
 void PpoLearner::load_state(std::istream& in) {
   if (!actor_) throw std::logic_error("ppo: load_state() before setup()");
-  const rl::StateReader r = rl::StateReader::read(in, "ppo state");
-  r.archive().load_parameters("actor", actor_->parameters());
-  r.archive().load_parameters("critic", critic_->parameters());
-  r.archive().read_matrix("log_std", log_std_.value);
-  adam_->load_state(r.archive(), "adam");
-  rollout_->load_state(r, "rollout");
-  r.read_rng("rng/explore", explore_rng_);
-  r.read_rng("rng/shuffle", shuffle_rng_);
-  observed_ = r.read_int("observed");
-  updates_ = r.read_int("updates");
-  nn::Matrix sample(1, action_size_);
-  r.archive().read_matrix("sample", sample);
-  std::copy(sample.data(), sample.data() + action_size_, sample_.begin());
-  has_sample_ = r.read_int("has_sample") != 0;
+  rl::read_state(*this, in, "ppo state");
+}
+
+void PpoLearner::visit_state(rl::StateVisitor& v) {
+  v.parameters("actor", actor_->parameters());
+  v.parameters("critic", critic_->parameters());
+  v.matrix("log_std", log_std_.value);
+  v.object("adam", *adam_);
+  v.object("rollout", *rollout_);
+  v.rng("rng/explore", explore_rng_);
+  v.rng("rng/shuffle", shuffle_rng_);
+  v.integer("observed", observed_);
+  v.integer("updates", updates_);
+  v.values("sample", sample_);
+  v.flag("has_sample", has_sample_);
 }
 
 }  // namespace mthrl::ppo

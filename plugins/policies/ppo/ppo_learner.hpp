@@ -23,6 +23,7 @@
 #include "mthrl/rl/action_scaling.hpp"
 #include "mthrl/rl/rng.hpp"
 #include "mthrl/rl/rollout_buffer.hpp"
+#include "mthrl/rl/state_io.hpp"
 
 namespace mthrl::ppo {
 
@@ -61,6 +62,9 @@ class PpoLearner : public Policy {
   bool learns() const override { return true; }
   void save_state(std::ostream& out) const override;
   void load_state(std::istream& in) override;
+  // State fields (rl/state_io.hpp): the nets, "log_std", "adam", "rollout", both streams, the
+  // counters and the pending explored sample.
+  void visit_state(rl::StateVisitor& v);
 
   // One Adam step of L on a minibatch (public for tests and the benchmark).
   PpoLosses train_minibatch(const rl::RolloutBatch& batch);

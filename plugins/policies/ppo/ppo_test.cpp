@@ -6,6 +6,7 @@
 
 #include "ppo_learner.hpp"
 #include "support/policy_testing.hpp"
+#include "support/state_testing.hpp"
 
 namespace mthrl::ppo {
 namespace {
@@ -85,6 +86,28 @@ TEST(PolicyPpo, ResumedTrainingIsBitIdentical) {
   run.straight->act(z, ActMode::kExplore, a);
   run.resumed->act(z, ActMode::kExplore, b);
   EXPECT_EQ(a.continuous, b.continuous);
+}
+
+// A damaged state (cut at any byte, a flipped bit, an entry missing or extra) does not load and
+// leaves the learner as it was: same state, same greedy actions (support/state_testing.hpp).
+TEST(PolicyPpo, BadStatesChangeNothing) {
+  PpoOptions o;
+  o.actor.widths = o.critic.widths = {4};
+  o.rollout = 16;
+  o.epochs = 1;
+  o.minibatches = 2;
+  const auto trained = [&](std::uint64_t seed, int steps) {
+    auto p = make(o, seed);
+    testing::DoubleIntegrator env(1);
+    testing::run_training(*p, env, steps);
+    return p;
+  };
+  const auto source = trained(7, 24);  // one update and half a rollout
+  const auto target = trained(999, 20);
+  const std::vector<float> z = {0.3f, -0.2f};
+  EXPECT_TRUE(
+      testing::bad_states_change_nothing(*target, testing::state_of(*source), "ppo state",
+                                         [&] { return testing::greedy_bytes(*target, z); }));
 }
 
 TEST(PolicyPpo, UpdatesOnlyWhenTheRolloutIsFull) {

@@ -95,16 +95,10 @@ void SacLearner::add_stats(std::vector<std::pair<std::string, double>>& values) 
   values.emplace_back("alpha", alpha());
 }
 
-void SacLearner::save_more(rl::StateWriter& w) const {
-  w.archive().add_matrix<float>("log_alpha", log_alpha_.value);
-  alpha_adam_->save_state(w.archive(), "alpha_adam");
-  w.add_rng("rng/update", update_rng_);
-}
-
-void SacLearner::load_more(const rl::StateReader& r) {
-  r.archive().read_matrix("log_alpha", log_alpha_.value);
-  alpha_adam_->load_state(r.archive(), "alpha_adam");
-  r.read_rng("rng/update", update_rng_);
+void SacLearner::visit_more(rl::StateVisitor& v) {
+  v.matrix("log_alpha", log_alpha_.value);
+  v.object("alpha_adam", *alpha_adam_);
+  v.rng("rng/update", update_rng_);
 }
 
 }  // namespace mthrl::sac

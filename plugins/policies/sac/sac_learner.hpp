@@ -55,8 +55,7 @@ class SacLearner : public rl::OffPolicyActorCritic {
   // Every critic step: the actor and alpha, then the critics' targets.
   std::optional<double> improve_policy(const rl::TaggedBatch& batch) override;
   void add_stats(std::vector<std::pair<std::string, double>>& values) const override;
-  void save_more(rl::StateWriter& out) const override;
-  void load_more(const rl::StateReader& in) override;
+  void visit_more(rl::StateVisitor& v) override;
 
   // Records a ~ pi(.|z) on `tape`: returns a, sets *log_prob (B x 1). eps from `rng`.
   nn::Var sample_action(nn::Tape& tape, nn::Var z, rl::Rng& rng, nn::Var* log_prob);

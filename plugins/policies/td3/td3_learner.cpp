@@ -65,16 +65,10 @@ void Td3Learner::add_stats(std::vector<std::pair<std::string, double>>& values) 
   values.emplace_back("actor_lr", actor_optimizer().learning_rate());
 }
 
-void Td3Learner::save_more(rl::StateWriter& w) const {
-  w.archive().add_parameters("actor_target", actor_target_->parameters());
-  w.add_rng("rng/target_noise", target_rng_);
-  w.add_int("actor_updates", actor_updates_);
-}
-
-void Td3Learner::load_more(const rl::StateReader& r) {
-  r.archive().load_parameters("actor_target", actor_target_->parameters());
-  r.read_rng("rng/target_noise", target_rng_);
-  actor_updates_ = r.read_int("actor_updates");
+void Td3Learner::visit_more(rl::StateVisitor& v) {
+  v.parameters("actor_target", actor_target_->parameters());
+  v.rng("rng/target_noise", target_rng_);
+  v.integer("actor_updates", actor_updates_);
 }
 
 }  // namespace mthrl::td3

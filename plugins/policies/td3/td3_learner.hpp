@@ -56,8 +56,7 @@ class Td3Learner : public rl::OffPolicyActorCritic {
   // Every policy_delay critic steps (DDPG: every step): the actor, then every target.
   std::optional<double> improve_policy(const rl::TaggedBatch& batch) override;
   void add_stats(std::vector<std::pair<std::string, double>>& values) const override;
-  void save_more(rl::StateWriter& out) const override;
-  void load_more(const rl::StateReader& in) override;
+  void visit_more(rl::StateVisitor& v) override;
 
   Td3Options options_;
   std::optional<nn::Mlp> actor_target_;

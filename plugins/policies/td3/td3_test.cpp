@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "support/policy_testing.hpp"
+#include "support/state_testing.hpp"
 #include "td3_learner.hpp"
 
 namespace mthrl::td3 {
@@ -163,6 +164,25 @@ TEST(PolicyTd3, ResumedTrainingIsBitIdentical) {
   const auto run = testing::train_straight_and_resumed<Td3Learner>(
       [&](std::uint64_t seed) { return make(o, seed); }, 800, 1500);
   EXPECT_TRUE(testing::same_state(*run.resumed, *run.straight));
+}
+
+// A damaged state (cut at any byte, a flipped bit, an entry missing or extra) does not load and
+// leaves the learner as it was: same state, same greedy actions (support/state_testing.hpp).
+TEST(PolicyTd3, BadStatesChangeNothing) {
+  Td3Options o;
+  testing::use_tiny_actor_critic(o);
+  const auto trained = [&](std::uint64_t seed, int steps) {
+    auto p = make(o, seed);
+    testing::DoubleIntegrator env(1);
+    testing::run_training(*p, env, steps);
+    return p;
+  };
+  const auto source = trained(7, 40);
+  const auto target = trained(999, 20);
+  const std::vector<float> z = {0.3f, -0.2f};
+  EXPECT_TRUE(
+      testing::bad_states_change_nothing(*target, testing::state_of(*source), "td3 state",
+                                         [&] { return testing::greedy_bytes(*target, z); }));
 }
 
 TEST(PolicyTd3, DescriptorReadsEveryKey) {

@@ -10,7 +10,7 @@
 //   nn::Adam adam(critic.parameters(), {.lr = nn::LrSchedule::constant(3e-4)});
 //   adam.zero_grad(); tape.backward(loss); adam.step();
 //
-// State in checkpoints: "<prefix>/steps", "<prefix>/m/<i>" and "<prefix>/v/<i>" for parameter i.
+// State fields (visit_state): "steps", "m/<i>" and "v/<i>" for parameter i.
 
 #include <string>
 #include <vector>
@@ -44,9 +44,7 @@ class MTHRL_API BasicAdam : public BasicOptimizer<T> {
 
  private:
   void update(std::size_t index, T rate, std::int64_t update) override;
-  void save_rule_state(ArchiveWriter& out, std::string_view prefix) const override;
-  void check_rule_state(const ArchiveReader& in, std::string_view prefix) const override;
-  void load_rule_state(const ArchiveReader& in, std::string_view prefix) override;
+  void visit_rule_state(rl::StateVisitor& v) override;
 
   AdamOptions options_;
   std::vector<MatrixR<T>> m_;

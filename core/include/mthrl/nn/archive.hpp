@@ -3,14 +3,14 @@
 //
 //   nn::ArchiveWriter out;
 //   out.add_parameters("actor", actor.parameters());        // entries "actor/layer0.weight", ...
-//   actor_adam.save_state(out, "actor_adam");                // moments and step count
 //   out.write(run_dir / "policy.nnar");                      // temp file + fsync + rename
 //
 //   const auto in = nn::ArchiveReader::open(run_dir / "policy.nnar");
 //   in.load_parameters("actor", actor.parameters());         // checks names and shapes first
-//   actor_adam.load_state(in, "actor_adam");
 //
-// A round trip is bit-exact: values are stored as their raw IEEE-754 bytes.
+// A round trip is bit-exact: values are stored as their raw IEEE-754 bytes. The state of a
+// learner or env (optimiser moments, buffers, streams) is an archive too, written and read
+// through its list of state fields (mthrl/rl/state_io.hpp).
 //
 // Format, version 1, all integers little-endian:
 //   "MTHRL-NN"                      8-byte magic
@@ -29,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "mthrl/export.hpp"
@@ -85,10 +86,10 @@ class MTHRL_API ArchiveReader {
   std::vector<std::string> names() const;  // sorted
   const std::string& source() const { return source_; }
 
-  // Copies entry `name` into `out`, which must already have the entry's shape: a checkpoint
-  // never changes a model's architecture.
+  // Copies entry `name` into `out` (a matrix or a block of one), which must already have the
+  // entry's shape: a checkpoint never changes a model's architecture.
   template <typename T>
-  void read_matrix(std::string_view name, MatrixR<T>& out) const;
+  void read_matrix(std::string_view name, MatrixRef<T> out) const;
   std::int64_t read_int(std::string_view name) const;
   // Loads "<group>/<p.name>" into every p.value. All entries are checked before any value is
   // written, and an entry "<group>/..." that matches no parameter is an error too.
@@ -98,6 +99,9 @@ class MTHRL_API ArchiveReader {
   // Throws ArchiveError unless entry `name` exists and holds a T matrix of shape rows x cols.
   template <typename T>
   void check_matrix(std::string_view name, Eigen::Index rows, Eigen::Index cols) const;
+  // The shape of entry `name`; throws ArchiveError unless it exists and holds a T matrix.
+  template <typename T>
+  std::pair<Eigen::Index, Eigen::Index> matrix_shape(std::string_view name) const;
 
  private:
   struct Entry {

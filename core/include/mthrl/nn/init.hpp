@@ -1,8 +1,7 @@
 #pragma once
 // Weight initialisers. Weights are fan_in x fan_out (a layer computes x w with x Bxfan_in); every
-// initialiser draws from the generator it is given, never from a global one, and draws the same
-// numbers on every platform (the normal and uniform deviates are computed here, not by the
-// implementation-defined std:: distributions).
+// initialiser draws from the rl::Rng it is given (mthrl/rl/rng.hpp), never from a global one, so
+// it draws the same numbers on every platform.
 //
 //   orthogonal(gain)      gain * Q, Q with orthonormal rows or columns (whichever are fewer),
 //                         from the QR decomposition of a Gaussian matrix (Saxe et al. 2014);
@@ -12,11 +11,11 @@
 //   zeros                 all zero (gain unused).
 
 #include <optional>
-#include <random>
 #include <string_view>
 
 #include "mthrl/export.hpp"
 #include "mthrl/nn/matrix.hpp"
+#include "mthrl/rl/rng.hpp"
 
 namespace mthrl::nn {
 
@@ -29,7 +28,7 @@ struct Init {
 
 // Fills `weight` (its shape is kept) as `init` says.
 template <typename T>
-MTHRL_API void initialize(MatrixR<T>& weight, const Init& init, std::mt19937_64& rng);
+MTHRL_API void initialize(MatrixR<T>& weight, const Init& init, rl::Rng& rng);
 
 // Config names: "orthogonal", "xavier_uniform", "he_normal", "zeros".
 MTHRL_API std::string_view to_string(InitKind kind);

@@ -17,6 +17,9 @@ using ConstMatrixMap = Eigen::Map<const MatrixR<T>>;
 // Accepts any row-major matrix, map or block without a copy (other expressions are evaluated).
 template <typename T>
 using ConstMatrixRef = Eigen::Ref<const MatrixR<T>>;
+// A writable row-major matrix or block of one (rows of a buffer, say), without a copy.
+template <typename T>
+using MatrixRef = Eigen::Ref<MatrixR<T>>;
 
 using Matrix = MatrixR<float>;
 // One integer per row: the option taken (gather), the argmax of a row.

@@ -3,7 +3,7 @@
 // the last layer.
 //
 //   nn::MlpSpec spec{.widths = {42, 256, 128, 2}, .output_activation = nn::Activation::kTanh};
-//   std::mt19937_64 rng(seed);
+//   rl::Rng rng(rl::derive_seed(seed, "init"));
 //   nn::Mlp actor(spec, rng);                 // throws std::invalid_argument on a bad spec
 //   nn::Mlp actor_target = actor;             // a deep copy: a target network
 //   nn::Var a = actor.forward(tape.input(states));
@@ -13,7 +13,6 @@
 
 #include <cstdint>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -42,7 +41,7 @@ struct MlpSpec {
 template <typename T>
 class MTHRL_API BasicMlp {
  public:
-  BasicMlp(const MlpSpec& spec, std::mt19937_64& rng);
+  BasicMlp(const MlpSpec& spec, rl::Rng& rng);
   BasicMlp(const BasicMlp& other);
   BasicMlp& operator=(const BasicMlp& other);
   BasicMlp(BasicMlp&&) noexcept = default;

@@ -8,12 +8,14 @@
 // step() does not clear gradients: call zero_grad() before the next backward.
 
 #include <cstdint>
-#include <string_view>
 
 #include "mthrl/export.hpp"
-#include "mthrl/nn/archive.hpp"
 #include "mthrl/nn/lr_schedule.hpp"
 #include "mthrl/nn/parameter.hpp"
+
+namespace mthrl::rl {
+class StateVisitor;  // mthrl/rl/state_io.hpp
+}  // namespace mthrl::rl
 
 namespace mthrl::nn {
 
@@ -29,10 +31,8 @@ class MTHRL_API BasicOptimizer {
   double learning_rate() const { return schedule_.at(steps_); }  // of the next update
   const ParameterList<T>& parameters() const { return parameters_; }
 
-  // Entries "<prefix>/steps" and whatever the rule keeps (see adam.hpp). load_state checks every
-  // entry against this optimiser's parameters before it changes anything.
-  void save_state(ArchiveWriter& out, std::string_view prefix) const;
-  void load_state(const ArchiveReader& in, std::string_view prefix);
+  // Its state fields (rl/state_io.hpp): "steps" and whatever the rule keeps (see adam.hpp).
+  void visit_state(rl::StateVisitor& v);
 
  protected:
   // Throws std::invalid_argument for an invalid schedule or a null parameter.
@@ -40,11 +40,8 @@ class MTHRL_API BasicOptimizer {
 
   // Updates parameter `index` with this rate; `update` counts from 1.
   virtual void update(std::size_t index, T rate, std::int64_t update) = 0;
-  // State of the update rule beyond the step count; a stateless rule (SGD) keeps the defaults.
-  virtual void save_rule_state(ArchiveWriter& /*out*/, std::string_view /*prefix*/) const {}
-  // Throws ArchiveError when the archive's state does not fit; changes nothing.
-  virtual void check_rule_state(const ArchiveReader& /*in*/, std::string_view /*prefix*/) const {}
-  virtual void load_rule_state(const ArchiveReader& /*in*/, std::string_view /*prefix*/) {}
+  // State fields of the update rule beyond the step count; a stateless rule (SGD) has none.
+  virtual void visit_rule_state(rl::StateVisitor& /*v*/) {}
 
  private:
   ParameterList<T> parameters_;

@@ -8,11 +8,10 @@
 //   { nn::FrozenScope ... } -> critics.set_frozen(true); q = critics.q(0, z_var, a_var);
 //   critics.sync_targets(sync, update);
 //
-// State (save_state): "<prefix>/q<i>", "<prefix>/q<i>_target", "<prefix>/adam".
+// State fields (visit_state): "q<i>", "q<i>_target" (the parameters of critic i), "adam".
 
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -29,8 +28,8 @@ class MTHRL_API CriticEnsemble {
  public:
   // Throws std::invalid_argument unless count >= 1 and the spec ends in one output. A positive
   // `grad_clip` clips the global gradient norm over all critics before each step.
-  CriticEnsemble(int count, const nn::MlpSpec& spec, const nn::AdamOptions& adam,
-                 std::mt19937_64& init, double grad_clip = 0);
+  CriticEnsemble(int count, const nn::MlpSpec& spec, const nn::AdamOptions& adam, Rng& init,
+                 double grad_clip = 0);
   CriticEnsemble(const CriticEnsemble&) = delete;  // the optimiser points at the nets
   CriticEnsemble& operator=(const CriticEnsemble&) = delete;
 
@@ -57,8 +56,7 @@ class MTHRL_API CriticEnsemble {
   nn::Mlp& target(int i) { return target_.at(i); }
   const nn::Adam& optimizer() const { return *adam_; }
 
-  void save_state(StateWriter& out, const std::string& prefix) const;
-  void load_state(const StateReader& in, const std::string& prefix);
+  void visit_state(StateVisitor& v);
 
  private:
   std::vector<nn::Mlp> online_;

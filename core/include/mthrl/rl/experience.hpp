@@ -1,7 +1,7 @@
 #pragma once
 // Experience: what an off-policy learner does with observed transitions. It counts them, turns
 // them into n-step transitions (n = 1: unchanged), stores them in a replay buffer and samples
-// batches from its own seeded stream; save_state/load_state carry all of it.
+// batches from its own seeded stream; visit_state lists all of it.
 //
 //   rl::Experience experience(obs_size, action_size, capacity, n_step, gamma,
 //                             rl::derive_seed(setup.seed, "replay"));
@@ -38,9 +38,8 @@ class MTHRL_API Experience {
   std::int64_t stored() const { return buffer_.size(); }
   const ReplayBuffer& buffer() const { return buffer_; }
 
-  // Entries under "<prefix>/": replay, n-step, sampling stream, count.
-  void save_state(StateWriter& out, const std::string& prefix) const;
-  void load_state(const StateReader& in, const std::string& prefix);
+  // State fields (rl/state_io.hpp): "replay", "n_step", the sampling stream "rng", "observed".
+  void visit_state(StateVisitor& v);
 
  private:
   ReplayBuffer buffer_;

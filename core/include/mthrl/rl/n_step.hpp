@@ -51,9 +51,8 @@ class MTHRL_API NStep {
 
   int pending() const { return count_; }
 
-  // Entries "<prefix>/count" and the pending transitions.
-  void save_state(StateWriter& out, const std::string& prefix) const;
-  void load_state(const StateReader& in, const std::string& prefix);
+  // State fields (rl/state_io.hpp): the ring's head, count and episode flag, and all n slots.
+  void visit_state(StateVisitor& v);
 
  private:
   void append(const Item& transition);

@@ -11,7 +11,7 @@
 //             the learner's improve_policy()
 //   targets   y = r + gamma^n (1 - d) V with V = min_i Q_i'(z', a') (the learner's a' and
 //             correction), and the two BootstrapHook seams around it (mthrl/bootstrap_target.hpp)
-//   state     the shared entries below, then the learner's own (save_more/load_more)
+//   state     the shared fields below, then the learner's own (visit_more)
 //
 // Writing a learner: derive its options from ActorCriticOptions (actor_critic_options.hpp, which
 // also has the shared config keys), derive the learner from this class, pass the options, a
@@ -28,18 +28,18 @@
 //   improve_policy(batch)        after each critic step: its actor step (actor_step() does the
 //                                frozen-critic Adam step) and target syncs; returns the actor
 //                                loss, or nothing when it skipped the actor (TD3's delay)
-//   save_more(w) / load_more(r)  its own state entries
+//   visit_more(v)                its own state fields (rl/state_io.hpp), listed once
 //
 // and optionally correct_next_value(V) (SAC: V -= alpha log pi(a'|z')) and add_stats(values).
 // td3 and sac (plugins/policies/) are the worked examples.
 //
 // Determinism: the base draws from its streams in a fixed order (the "init" stream: actor, then
 // critics; "explore": warm-up actions and whatever act_unit() takes from explore_rng();
-// "replay": batches). A learner's other draws go to streams of its own, saved in save_more(),
+// "replay": batches). A learner's other draws go to streams of its own, listed in visit_more(),
 // so that a run and its resume stay bit-identical.
 //
-// State entries: "actor", "actor_adam", "critics", "replay", "rng/explore", "rng/replay",
-// "observed", "critic_updates", then the learner's.
+// State fields: "actor", "actor_adam", "critics", "replay", "rng/explore", "rng/replay",
+// "observed", "critic_updates", then the learner's. A failed load_state changes nothing.
 
 #include <cstdint>
 #include <functional>
@@ -74,6 +74,7 @@ class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget, pu
   bool learns() const final { return true; }
   void save_state(std::ostream& out) const final;
   void load_state(std::istream& in) final;
+  void visit_state(StateVisitor& v);
   void set_bootstrap_hook(BootstrapHook hook) final { hook_ = std::move(hook); }
   std::int64_t replay_capacity() const final { return options_.replay.buffer_size; }
   // The target policy's action (target_actions()), scaled to the setup's bounds, and
@@ -112,8 +113,7 @@ class MTHRL_API OffPolicyActorCritic : public Policy, public BootstrapTarget, pu
   virtual std::optional<double> improve_policy(const TaggedBatch& batch) = 0;
   // Appended to UpdateStats::values after critic_loss and actor_loss.
   virtual void add_stats(std::vector<std::pair<std::string, double>>& values) const;
-  virtual void save_more(StateWriter& out) const = 0;
-  virtual void load_more(const StateReader& in) = 0;
+  virtual void visit_more(StateVisitor& v) = 0;
 
   // One Adam step of the actor (clipped by actor_grad_clip) on loss(tape, z), z the batch's
   // observations on `tape`, with the critics frozen; returns the loss before the step. The

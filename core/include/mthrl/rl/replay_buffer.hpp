@@ -55,10 +55,9 @@ class MTHRL_API ReplayBuffer {
   int observation_size() const { return observation_size_; }
   int action_size() const { return action_size_; }
 
-  // Entries "<prefix>/rows" (the filled rows), "<prefix>/size", "<prefix>/next". load_state
-  // throws nn::ArchiveError when the saved layout or capacity differs from this buffer's.
-  void save_state(StateWriter& out, const std::string& prefix) const;
-  void load_state(const StateReader& in, const std::string& prefix);
+  // State fields (rl/state_io.hpp): "capacity" (a state of another capacity does not load),
+  // "rows" (the filled rows, whose count is the size) and "next".
+  void visit_state(StateVisitor& v);
 
  private:
   int observation_size_;

@@ -1,14 +1,15 @@
 #pragma once
-// Rng: the seeded random stream of a policy (exploration, replay sampling). Never a global one.
+// Rng: the platform's one seeded random generator: a policy's streams (exploration, replay
+// sampling), network initialisers (nn/init.hpp), env traffic. Never a global one.
 //
 //   rl::Rng explore(rl::derive_seed(setup.seed, "explore"));   // one stream per purpose
 //   double u = explore.uniform();           // [0, 1)
 //   double z = explore.normal();            // N(0, 1)
 //   int k = explore.uniform_int(4);         // 0..3
-//   std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));   // for nn::Mlp initialisers
+//   rl::Rng init(rl::derive_seed(setup.seed, "init"));   // for nn::Mlp initialisers
 //
 // The generator is xoshiro256** (Blackman & Vigna) seeded through SplitMix64. Its whole state is
-// four 64-bit words, so it is saved exactly (StateWriter::add_rng), and every deviate is computed
+// four 64-bit words, so it is saved exactly (StateVisitor::rng), and every deviate is computed
 // here rather than by the implementation-defined std:: distributions: the same seed gives the
 // same numbers on every platform and standard library. It satisfies UniformRandomBitGenerator.
 
@@ -22,7 +23,8 @@
 namespace mthrl::rl {
 
 // A seed for an independent stream named `stream`, derived from a run's seed: SplitMix64 of the
-// seed mixed with the FNV-1a hash of the name. Different names give unrelated streams.
+// seed mixed with the FNV-1a hash of the name (mthrl/hash/fnv1a.hpp). Different names give
+// unrelated streams.
 MTHRL_API std::uint64_t derive_seed(std::uint64_t seed, std::string_view stream);
 
 class MTHRL_API Rng {

@@ -70,11 +70,9 @@ class MTHRL_API RolloutBuffer {
   float advantage(int row) const { return scalars_(row, kAdvantage); }
   float value_target(int row) const { return scalars_(row, kReturn); }
 
-  // Entries "<prefix>/observation", "<prefix>/action", "<prefix>/scalars" (the filled rows) and
-  // "<prefix>/size", "<prefix>/capacity". load_state throws nn::ArchiveError when the saved
-  // capacity or layout differs from this buffer's.
-  void save_state(StateWriter& out, const std::string& prefix) const;
-  void load_state(const StateReader& in, const std::string& prefix);
+  // State fields (rl/state_io.hpp): "capacity" (a state of another capacity does not load),
+  // and the filled rows of "observation", "action" and "scalars" (as many of each).
+  void visit_state(StateVisitor& v);
 
  private:
   // Columns of scalars_.

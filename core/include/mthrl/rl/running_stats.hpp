@@ -33,9 +33,8 @@ class MTHRL_API RunningMeanStd {
   const std::vector<double>& mean() const { return mean_; }
   std::vector<double> variance() const;  // population variance; 0 before any sample
 
-  // Entries "<prefix>/count", "<prefix>/mean", "<prefix>/m2".
-  void save_state(StateWriter& out, const std::string& prefix) const;
-  void load_state(const StateReader& in, const std::string& prefix);
+  // State fields (rl/state_io.hpp): "count", "mean", "m2".
+  void visit_state(StateVisitor& v);
 
  private:
   void merge(std::int64_t count, std::span<const double> mean, std::span<const double> m2);

@@ -1,8 +1,8 @@
 #pragma once
 // A ReplayBuffer whose rows also carry the sequence number of their transition (the k-th given
-// to observe()), so that a BootstrapHook (mthrl/bootstrap_target.hpp) can tell which transitions a batch
-// holds. The number rides in two extra float32 action columns, its high and low 24 bits, exact
-// for the first 2^48 transitions.
+// to observe()), so that a BootstrapHook (mthrl/bootstrap_target.hpp) can tell which transitions a
+// batch holds. The number rides in two extra float32 action columns, its high and low 24 bits,
+// exact for the first 2^48 transitions.
 //
 //   rl::TaggedReplay replay(obs_size, action_size, capacity);
 //   replay.add(transition, unit_action, observed++);
@@ -35,8 +35,7 @@ class MTHRL_API TaggedReplay {
   void sample(int batch_size, Rng& rng, TaggedBatch& batch) const;
 
   std::int64_t size() const { return buffer_.size(); }
-  void save_state(StateWriter& out, const std::string& prefix) const;
-  void load_state(const StateReader& in, const std::string& prefix);
+  void visit_state(StateVisitor& v) { buffer_.visit_state(v); }  // the buffer's fields
 
  private:
   int action_size_;
