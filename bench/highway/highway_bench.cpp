@@ -9,7 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "environment.hpp"
-#include "random.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "simulation.hpp"
 
 namespace {
@@ -90,7 +90,7 @@ BENCHMARK(BM_c_PaperScenarioResetOnly);
 void run_scaling(benchmark::State& state, bool brute_force) {
   const int n = static_cast<int>(state.range(0));
   const highway::Road road(3, 4.0, 1e6, 30.0);
-  highway::Random random(1);
+  mthrl::rl::Rng random(1);
   std::vector<highway::Vehicle> vehicles;
   for (int i = 0; i < n; ++i) {
     highway::Vehicle v;

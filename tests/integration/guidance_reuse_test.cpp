@@ -93,7 +93,7 @@ void expect_same(const MotionGuidance& a, const MotionGuidance& b) {
   EXPECT_EQ(a.frame.time, b.frame.time);
 }
 
-class GuidanceReuse : public testing::TestWithParam<Case> {};
+class GuidanceReuse : public ::testing::TestWithParam<Case> {};
 
 TEST_P(GuidanceReuse, BuildIntoAnUsedGuidanceEqualsAFreshBuild) {
   const auto g = make(GetParam());
@@ -170,11 +170,13 @@ TEST_P(GuidanceReuse, UpdateAndEncodeChecksTheOutputSize) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Plugins, GuidanceReuse,
-                         testing::Values(Case{"hybrid_quintic", "{}", "hybrid_quintic"},
-                                         Case{"discrete", "{}", "discrete"},
-                                         Case{"discrete", "{speed_options: true}", "discrete9"},
-                                         Case{"continuous", "{}", "continuous"}),
-                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         ::testing::Values(Case{"hybrid_quintic", "{}", "hybrid_quintic"},
+                                           Case{"discrete", "{}", "discrete"},
+                                           Case{"discrete", "{speed_options: true}", "discrete9"},
+                                           Case{"continuous", "{}", "continuous"}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
 
 // A plugin that does not override update_and_encode() gets update(), then encode().
 class RecordingGuidance final : public Guidance {

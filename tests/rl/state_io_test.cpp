@@ -93,12 +93,12 @@ TEST(RlStateIo, EveryFieldKindRoundTripsBitExactly) {
   EXPECT_EQ(loaded.rows, source.rows);
   EXPECT_EQ(loaded.table, source.table);
   EXPECT_EQ(loaded.inner.mean, source.inner.mean);
+  EXPECT_EQ(testing::saved_state(loaded), testing::saved_state(source));
   Rng copy = source.inner.rng;
   EXPECT_EQ(loaded.inner.rng(), copy());
   std::string rest;
   stream >> rest;
   EXPECT_EQ(rest, "trailing");
-  EXPECT_EQ(testing::saved_state(loaded), testing::saved_state(source));
 }
 
 TEST(RlStateIo, DamagedStatesChangeNothing) {
