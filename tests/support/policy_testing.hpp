@@ -18,6 +18,7 @@
 #include <span>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include "mthrl/rl/actor_critic_options.hpp"
 #include "mthrl/rl/critic_ensemble.hpp"
 #include "mthrl/testing/double_integrator.hpp"
+#include "support/state_testing.hpp"
 
 namespace mthrl::testing {
 
@@ -142,6 +144,27 @@ inline double trained_greedy_return(Policy& policy, int steps) {
   testing::DoubleIntegrator env(1);
   testing::run_training(policy, env, steps);
   return testing::greedy_return(policy, kStarts);
+}
+
+// `make(seed)`, a set-up policy, after `steps` exploring steps on the double integrator.
+template <typename Make>
+auto trained_on_double_integrator(const Make& make, std::uint64_t seed, int steps) {
+  auto policy = make(seed);
+  testing::DoubleIntegrator env(1);
+  testing::run_training(*policy, env, steps);
+  return policy;
+}
+
+// EXPECT_TRUE(testing::bad_states_leave_unchanged(make, "td3 state")): a damaged state of a
+// learner trained 40 steps (seed 7) does not load into one trained 20 steps (seed 999), which
+// stays as it was (support/state_testing.hpp); `make(seed)` builds a set-up learner.
+template <typename Make>
+::testing::AssertionResult bad_states_leave_unchanged(const Make& make, std::string_view source) {
+  const auto from = trained_on_double_integrator(make, 7, 40);
+  const auto into = trained_on_double_integrator(make, 999, 20);
+  const std::vector<float> z = {0.3f, -0.2f};
+  return bad_states_change_nothing(*into, state_of(*from), source,
+                                   [&] { return greedy_bytes(*into, z); });
 }
 
 template <typename P>

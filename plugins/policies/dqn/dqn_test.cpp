@@ -7,7 +7,6 @@
 #include "dqn_policy.hpp"
 #include "mthrl/config/error.hpp"
 #include "support/policy_testing.hpp"
-#include "support/state_testing.hpp"
 
 namespace mthrl::dqn {
 namespace {

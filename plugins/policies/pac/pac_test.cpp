@@ -6,7 +6,6 @@
 
 #include "mthrl/config/error.hpp"
 #include "pac_test_support.hpp"
-#include "support/state_testing.hpp"
 
 namespace mthrl::pac {
 namespace {

@@ -6,7 +6,6 @@
 
 #include "ppo_learner.hpp"
 #include "support/policy_testing.hpp"
-#include "support/state_testing.hpp"
 
 namespace mthrl::ppo {
 namespace {
@@ -93,21 +92,11 @@ TEST(PolicyPpo, ResumedTrainingIsBitIdentical) {
 TEST(PolicyPpo, BadStatesChangeNothing) {
   PpoOptions o;
   o.actor.widths = o.critic.widths = {4};
-  o.rollout = 16;
+  o.rollout = 16;  // 40 steps: two updates and half a rollout
   o.epochs = 1;
   o.minibatches = 2;
-  const auto trained = [&](std::uint64_t seed, int steps) {
-    auto p = make(o, seed);
-    testing::DoubleIntegrator env(1);
-    testing::run_training(*p, env, steps);
-    return p;
-  };
-  const auto source = trained(7, 24);  // one update and half a rollout
-  const auto target = trained(999, 20);
-  const std::vector<float> z = {0.3f, -0.2f};
-  EXPECT_TRUE(
-      testing::bad_states_change_nothing(*target, testing::state_of(*source), "ppo state",
-                                         [&] { return testing::greedy_bytes(*target, z); }));
+  EXPECT_TRUE(testing::bad_states_leave_unchanged([&](std::uint64_t seed) { return make(o, seed); },
+                                                  "ppo state"));
 }
 
 TEST(PolicyPpo, UpdatesOnlyWhenTheRolloutIsFull) {

@@ -6,7 +6,6 @@
 
 #include "sac_learner.hpp"
 #include "support/policy_testing.hpp"
-#include "support/state_testing.hpp"
 
 namespace mthrl::sac {
 namespace {
@@ -108,18 +107,8 @@ TEST(PolicySac, ResumedTrainingIsBitIdentical) {
 TEST(PolicySac, BadStatesChangeNothing) {
   SacOptions o;
   testing::use_tiny_actor_critic(o);
-  const auto trained = [&](std::uint64_t seed, int steps) {
-    auto p = make(o, seed);
-    testing::DoubleIntegrator env(1);
-    testing::run_training(*p, env, steps);
-    return p;
-  };
-  const auto source = trained(7, 40);
-  const auto target = trained(999, 20);
-  const std::vector<float> z = {0.3f, -0.2f};
-  EXPECT_TRUE(
-      testing::bad_states_change_nothing(*target, testing::state_of(*source), "sac state",
-                                         [&] { return testing::greedy_bytes(*target, z); }));
+  EXPECT_TRUE(testing::bad_states_leave_unchanged([&](std::uint64_t seed) { return make(o, seed); },
+                                                  "sac state"));
 }
 
 TEST(PolicySac, DescriptorReadsEveryKey) {

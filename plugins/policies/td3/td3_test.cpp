@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "support/policy_testing.hpp"
-#include "support/state_testing.hpp"
 #include "td3_learner.hpp"
 
 namespace mthrl::td3 {
@@ -174,18 +173,8 @@ TEST(PolicyTd3, ResumedTrainingIsBitIdentical) {
 TEST(PolicyTd3, BadStatesChangeNothing) {
   Td3Options o;
   testing::use_tiny_actor_critic(o);
-  const auto trained = [&](std::uint64_t seed, int steps) {
-    auto p = make(o, seed);
-    testing::DoubleIntegrator env(1);
-    testing::run_training(*p, env, steps);
-    return p;
-  };
-  const auto source = trained(7, 40);
-  const auto target = trained(999, 20);
-  const std::vector<float> z = {0.3f, -0.2f};
-  EXPECT_TRUE(
-      testing::bad_states_change_nothing(*target, testing::state_of(*source), "td3 state",
-                                         [&] { return testing::greedy_bytes(*target, z); }));
+  EXPECT_TRUE(testing::bad_states_leave_unchanged([&](std::uint64_t seed) { return make(o, seed); },
+                                                  "td3 state"));
 }
 
 TEST(PolicyTd3, DescriptorReadsEveryKey) {
