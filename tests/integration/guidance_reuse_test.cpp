@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "mthrl/config/schema.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/registry.hpp"
+#include "mthrl/rl/rng.hpp"
 #include "mthrl/testing/straight_road_scene.hpp"
 
 namespace mthrl {
@@ -93,7 +93,7 @@ void expect_same(const MotionGuidance& a, const MotionGuidance& b) {
   EXPECT_EQ(a.frame.time, b.frame.time);
 }
 
-class GuidanceReuse : public testing::TestWithParam<Case> {};
+class GuidanceReuse : public ::testing::TestWithParam<Case> {};
 
 TEST_P(GuidanceReuse, BuildIntoAnUsedGuidanceEqualsAFreshBuild) {
   const auto g = make(GetParam());
@@ -135,8 +135,7 @@ TEST_P(GuidanceReuse, ActionSpaceIntoAnUsedSpaceEqualsAFreshOne) {
 TEST_P(GuidanceReuse, UpdateAndEncodeEqualsUpdateThenEncode) {
   const auto g = make(GetParam());
   const bool one_option = GetParam().plugin == "continuous";
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> forward(0.5, 4.0), sideways(0.0, 0.45), turn(-0.05, 0.05);
+  rl::Rng rng(5);
   bool dropped = false, relabelled = false;
   for (int trial = 0; trial < 20; ++trial) {
     testing::StraightRoadScene scene = scene_at(100, 25);
@@ -144,9 +143,9 @@ TEST_P(GuidanceReuse, UpdateAndEncodeEqualsUpdateThenEncode) {
     MotionGuidance fused = separate;
     std::vector<float> z_separate(g->encoding_size()), z_fused(g->encoding_size());
     for (int step = 1; step <= 15; ++step) {
-      scene.ego_state().x += forward(rng);
-      scene.ego_state().y += sideways(rng);
-      scene.ego_state().heading = turn(rng);
+      scene.ego_state().x += rng.uniform(0.5, 4.0);
+      scene.ego_state().y += rng.uniform(0.0, 0.45);
+      scene.ego_state().heading = rng.uniform(-0.05, 0.05);
       scene.set_time(0.1 * step);
       scene.refresh_lanes();
       g->update(separate, scene);
@@ -171,11 +170,13 @@ TEST_P(GuidanceReuse, UpdateAndEncodeChecksTheOutputSize) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Plugins, GuidanceReuse,
-                         testing::Values(Case{"hybrid_quintic", "{}", "hybrid_quintic"},
-                                         Case{"discrete", "{}", "discrete"},
-                                         Case{"discrete", "{speed_options: true}", "discrete9"},
-                                         Case{"continuous", "{}", "continuous"}),
-                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+                         ::testing::Values(Case{"hybrid_quintic", "{}", "hybrid_quintic"},
+                                           Case{"discrete", "{}", "discrete"},
+                                           Case{"discrete", "{speed_options: true}", "discrete9"},
+                                           Case{"continuous", "{}", "continuous"}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.name;
+                         });
 
 // A plugin that does not override update_and_encode() gets update(), then encode().
 class RecordingGuidance final : public Guidance {

@@ -15,9 +15,12 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "mthrl/config/schema.hpp"
 #include "mthrl/plugin.hpp"
@@ -25,6 +28,7 @@
 #include "mthrl/rl/actor_critic_options.hpp"
 #include "mthrl/rl/critic_ensemble.hpp"
 #include "mthrl/testing/double_integrator.hpp"
+#include "support/state_testing.hpp"
 
 namespace mthrl::testing {
 
@@ -81,6 +85,18 @@ std::unique_ptr<P> resume(std::unique_ptr<P> policy, std::unique_ptr<P> into) {
   return into;
 }
 
+// What `policy` does greedily at `observation`, as bytes: its option, parameters, continuous
+// action and Q values.
+inline std::string greedy_bytes(Policy& policy, std::span<const float> observation) {
+  PolicyOutput out;
+  policy.act(observation, ActMode::kGreedy, out);
+  std::string bytes(reinterpret_cast<const char*>(&out.option), sizeof out.option);
+  for (const std::vector<double>* v : {&out.params, &out.continuous, &out.q_values}) {
+    bytes.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double));
+  }
+  return bytes;
+}
+
 // The raw bytes of every parameter of `net` (an nn::Mlp or anything with parameters()).
 template <typename Net>
 std::string parameter_bytes(const Net& net) {
@@ -112,6 +128,15 @@ inline void use_small_actor_critic(rl::ActorCriticOptions& options) {
   options.replay.train.start = 500;
 }
 
+// Sizes `options` for the state tests: nets [4], batches of 8 from 64 replay rows after a
+// 16-step warm-up, so that a trained learner's state is a few kilobytes.
+inline void use_tiny_actor_critic(rl::ActorCriticOptions& options) {
+  options.actor.widths = options.critic.widths = {4};
+  options.replay.batch_size = 8;
+  options.replay.buffer_size = 64;
+  options.replay.train.start = 16;
+}
+
 // `steps` exploring steps from the problem's seed 1, then the mean greedy return from rest at
 // x0 = -1, -0.5, 0.5 and 1 (doing nothing returns -31.25).
 inline double trained_greedy_return(Policy& policy, int steps) {
@@ -119,6 +144,27 @@ inline double trained_greedy_return(Policy& policy, int steps) {
   testing::DoubleIntegrator env(1);
   testing::run_training(policy, env, steps);
   return testing::greedy_return(policy, kStarts);
+}
+
+// `make(seed)`, a set-up policy, after `steps` exploring steps on the double integrator.
+template <typename Make>
+auto trained_on_double_integrator(const Make& make, std::uint64_t seed, int steps) {
+  auto policy = make(seed);
+  testing::DoubleIntegrator env(1);
+  testing::run_training(*policy, env, steps);
+  return policy;
+}
+
+// EXPECT_TRUE(testing::bad_states_leave_unchanged(make, "td3 state")): a damaged state of a
+// learner trained 40 steps (seed 7) does not load into one trained 20 steps (seed 999), which
+// stays as it was (support/state_testing.hpp); `make(seed)` builds a set-up learner.
+template <typename Make>
+::testing::AssertionResult bad_states_leave_unchanged(const Make& make, std::string_view source) {
+  const auto from = trained_on_double_integrator(make, 7, 40);
+  const auto into = trained_on_double_integrator(make, 999, 20);
+  const std::vector<float> z = {0.3f, -0.2f};
+  return bad_states_change_nothing(*into, state_of(*from), source,
+                                   [&] { return greedy_bytes(*into, z); });
 }
 
 template <typename P>

@@ -87,6 +87,18 @@ TEST(PolicyPpo, ResumedTrainingIsBitIdentical) {
   EXPECT_EQ(a.continuous, b.continuous);
 }
 
+// A damaged state (cut at any byte, a flipped bit, an entry missing or extra) does not load and
+// leaves the learner as it was: same state, same greedy actions (support/state_testing.hpp).
+TEST(PolicyPpo, BadStatesChangeNothing) {
+  PpoOptions o;
+  o.actor.widths = o.critic.widths = {4};
+  o.rollout = 16;  // 40 steps: two updates and half a rollout
+  o.epochs = 1;
+  o.minibatches = 2;
+  EXPECT_TRUE(testing::bad_states_leave_unchanged([&](std::uint64_t seed) { return make(o, seed); },
+                                                  "ppo state"));
+}
+
 TEST(PolicyPpo, UpdatesOnlyWhenTheRolloutIsFull) {
   PpoOptions o = small();
   o.rollout = 100;

@@ -102,6 +102,15 @@ TEST(PolicySac, ResumedTrainingIsBitIdentical) {
   EXPECT_TRUE(testing::same_state(*run.resumed, *run.straight));
 }
 
+// A damaged state (cut at any byte, a flipped bit, an entry missing or extra) does not load and
+// leaves the learner as it was: same state, same greedy actions (support/state_testing.hpp).
+TEST(PolicySac, BadStatesChangeNothing) {
+  SacOptions o;
+  testing::use_tiny_actor_critic(o);
+  EXPECT_TRUE(testing::bad_states_leave_unchanged([&](std::uint64_t seed) { return make(o, seed); },
+                                                  "sac state"));
+}
+
 TEST(PolicySac, DescriptorReadsEveryKey) {
   const auto p = testing::policy_from_config<SacLearner>(
       describe(), "{actor: {hidden: [8]}, initial_alpha: 0.5}",
