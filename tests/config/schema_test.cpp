@@ -64,7 +64,7 @@ TEST_F(SchemaTest, UnknownSectionSuggestsTheClosest) {
   EXPECT_EQ(error_at("hihg:\n  plugin: fixture\n"),
             "1:1: hihg: unknown section; did you mean 'high'?");
   EXPECT_EQ(error_at("high: {plugin: fixture}\nzzz: 1\n"),
-            "2:1: zzz: unknown section; expected one of: env, guidance, high, low, safety");
+            "2:1: zzz: unknown section; expected one of: env, guidance, high, low, safety, runner");
 }
 
 TEST_F(SchemaTest, MissingPluginNamesTheAvailableOnes) {

@@ -179,11 +179,15 @@ TEST(Runner, TrainsBothLevelsOfMthrlH) {
                   "train: {start: 8}}"),
               .low = testing::make<Policy>(*registry, "td3", kTinyTd3)};
   Runner runner(std::move(h), {.seed = 1, .n_max = 5});
-  const EpisodeResult r = runner.run_episode(Runner::training_seed(1, 0), ActMode::kExplore);
+  // Episodes of warm-up actions are short (they leave the road): enough of them for both
+  // warm-ups (8 decisions, 10 low-level steps).
   bool high = false, low = false;
-  for (const auto& [name, value] : r.losses) {
-    high = high || name == "high.critic_loss";
-    low = low || name == "low.critic_loss";
+  for (int k = 0; k < 10 && !(high && low); ++k) {
+    const EpisodeResult r = runner.run_episode(Runner::training_seed(1, k), ActMode::kExplore);
+    for (const auto& [name, value] : r.losses) {
+      high = high || name == "high.critic_loss";
+      low = low || name == "low.critic_loss";
+    }
   }
   EXPECT_TRUE(high) << "the high level never trained";
   EXPECT_TRUE(low) << "the low level never trained";
