@@ -49,9 +49,9 @@ class MTHRL_API Env : public PluginObject {
 
   // The full dynamic state (everything reset() and step() change), for a bit-exact resume: an
   // env built from the same config that load_state()s it continues exactly as this one would.
-  // Envs write it with rl::StateWriter (mthrl/rl/state_io.hpp). load_state throws
-  // nn::ArchiveError, naming the source and the problem, for a truncated, corrupt or mismatched
-  // state, and then leaves the env as it was. The defaults throw std::logic_error: an env
+  // Envs list their fields once in a visit_state() walked by rl::write_state / rl::read_state
+  // (mthrl/rl/state_io.hpp). load_state throws nn::ArchiveError, naming the source and the
+  // problem, for a truncated, corrupt or mismatched state, and then leaves the env as it was. The defaults throw std::logic_error: an env
   // without them cannot take part in a resumable run.
   virtual void save_state(std::ostream& out) const;
   virtual void load_state(std::istream& in);
