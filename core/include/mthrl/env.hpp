@@ -51,8 +51,8 @@ class MTHRL_API Env : public PluginObject {
   // env built from the same config that load_state()s it continues exactly as this one would.
   // Envs list their fields once in a visit_state() walked by rl::write_state / rl::read_state
   // (mthrl/rl/state_io.hpp). load_state throws nn::ArchiveError, naming the source and the
-  // problem, for a truncated, corrupt or mismatched state, and then leaves the env as it was. The defaults throw std::logic_error: an env
-  // without them cannot take part in a resumable run.
+  // problem, for a truncated, corrupt or mismatched state, and then leaves the env as it was. The
+  // defaults throw std::logic_error: an env without them cannot take part in a resumable run.
   virtual void save_state(std::ostream& out) const;
   virtual void load_state(std::istream& in);
 };
