@@ -38,7 +38,9 @@ namespace mthrl {
 // save_state/load_state (new virtual functions change its vtable). 3: Guidance builds into the
 // caller's objects (action_space_into, build_into) and gained update_and_encode. 4: one Bounds
 // type (EnvSpec::action, HighActionSpace::Option::params), Guidance::inverse_into, the capability
-// interfaces beside policy.hpp, and the handshake's SDK header hash.
+// interfaces beside policy.hpp (TargetPolicy, ActionValueQuery new), PolicyOutput::mean_params,
+// VehicleState's accelerations, the Safety contract, state saved through visit_state, key tables
+// bound to options structs, and the handshake's SDK header hash.
 inline constexpr std::uint32_t kAbiVersion = 4;
 inline constexpr std::uint32_t kHandshakeMagic = 0x4d54484c;  // "MTHL"
 
