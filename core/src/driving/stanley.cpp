@@ -29,7 +29,7 @@ StanleyCommand stanley(std::span<const PathPoint> points, double heading, double
 
 StanleyCommand stanley(const MotionGuidance& guidance, const DrivingScene& scene,
                        const StanleyOptions& options) {
-  return stanley(guidance.points, ego_heading_in_lane(scene, guidance.frame.lane),
+  return stanley(guidance.points, guidance::ego_heading_in_lane(scene, guidance.frame.lane),
                  scene.ego().speed, options);
 }
 
