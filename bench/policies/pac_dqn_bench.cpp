@@ -56,7 +56,7 @@ void run(benchmark::State& state, mthrl::Policy& policy) {
 void BM_PacUpdate(benchmark::State& state) {
   mthrl::pac::Options o;
   const int width = static_cast<int>(state.range(0));
-  o.actor_hidden = o.critic_hidden =
+  o.actor.widths = o.critic.widths =
       state.range(1) == 2 ? std::vector<int>{width, 128} : std::vector<int>{width, width, width};
   o.multi_pass = state.range(2) == 1;
   o.replay.batch_size = 128;
@@ -80,7 +80,7 @@ BENCHMARK(BM_PacUpdate)
 
 void BM_DqnUpdate(benchmark::State& state) {
   mthrl::dqn::Options o;
-  o.hidden = {256, 256};
+  o.q.widths = {256, 256};
   o.dueling = state.range(0) == 1;
   o.replay.batch_size = 128;
   o.replay.train.start = kWarmup;

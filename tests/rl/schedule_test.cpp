@@ -34,28 +34,46 @@ TEST(RlSchedule, Validity) {
   EXPECT_NE(error.find("decay_steps"), std::string::npos);
 }
 
+// A learner's options with a schedule, and its key table.
+struct Explorer {
+  Schedule epsilon = Schedule::linear(0.5, 0.01, 1000);
+};
+
+KeyTable<Explorer> explorer_keys() {
+  KeyTable<Explorer> table;
+  table.include("epsilon", &Explorer::epsilon, schedule_keys("epsilon", 0, 1));
+  return table;
+}
+
 PluginDescriptor descriptor() {
   PluginDescriptor d;
   d.kind = PluginKind::kPolicy;
   d.name = "schedule_test";
-  d.keys = schedule_keys("epsilon", Schedule::linear(0.5, 0.01, 1000), "epsilon", 0, 1);
+  d.keys = explorer_keys().specs();
   return d;
+}
+
+Schedule read_epsilon(const PluginDescriptor& d, const std::string& yaml) {
+  return explorer_keys().read(make_settings(d, yaml)).epsilon;
 }
 
 TEST(RlSchedule, KeysRoundTripThroughSettings) {
   const PluginDescriptor d = descriptor();
-  const Schedule defaults = read_schedule(make_settings(d, "{}"), "epsilon");
+  const Schedule defaults = read_epsilon(d, "{}");
   EXPECT_EQ(defaults.kind, ScheduleKind::kLinear);
   EXPECT_EQ(defaults.initial, 0.5);
   EXPECT_EQ(defaults.final, 0.01);
   EXPECT_EQ(defaults.decay_steps, 1000);
-  const Schedule set = read_schedule(
-      make_settings(d, "epsilon: {schedule: exponential, initial: 0.4, final: 0.1}"), "epsilon");
+  const Schedule set =
+      read_epsilon(d, "epsilon: {schedule: exponential, initial: 0.4, final: 0.1}");
   EXPECT_EQ(set.kind, ScheduleKind::kExponential);
   EXPECT_EQ(set.initial, 0.4);
-  EXPECT_THROW(
-      read_schedule(make_settings(d, "epsilon: {schedule: exponential, final: 0}"), "epsilon"),
-      ConfigError);
+  try {
+    read_epsilon(d, "epsilon: {schedule: exponential, final: 0}");
+    FAIL() << "an exponential schedule to 0 was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "test.epsilon.initial");
+  }
 }
 
 }  // namespace

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "mthrl/config/key_spec.hpp"
+#include "mthrl/config/key_table.hpp"
 #include "mthrl/config/settings.hpp"
 #include "mthrl/export.hpp"
 

@@ -88,15 +88,19 @@ KeySpec KeySpec::string(std::string name, std::string default_value) {
 }
 KeySpec KeySpec::choice(std::string name, std::string default_value,
                         std::vector<std::string> choices) {
-  KeySpec spec(std::move(name), KeyType::kChoice, default_value);
+  KeySpec spec(std::move(name), KeyType::kChoice, std::move(default_value));
   spec.choices_ = std::move(choices);
-  bool found = false;
-  for (const auto& c : spec.choices_) found = found || c == default_value;
-  if (!found) {
-    throw std::logic_error(
-        fmt::format("key '{}': default '{}' is not among its choices", spec.name_, default_value));
-  }
+  spec.require_default_among_choices();
   return spec;
+}
+
+void KeySpec::require_default_among_choices() const {
+  const std::string& value = std::get<std::string>(default_);
+  for (const auto& c : choices_) {
+    if (c == value) return;
+  }
+  throw std::logic_error(
+      fmt::format("key '{}': default '{}' is not among its choices", name_, value));
 }
 KeySpec KeySpec::real_list(std::string name, std::vector<double> default_value) {
   return KeySpec(std::move(name), KeyType::kRealList, std::move(default_value));
@@ -128,6 +132,23 @@ KeySpec& KeySpec::length(std::size_t n) {
 KeySpec& KeySpec::doc(std::string text) {
   doc_ = std::move(text);
   return *this;
+}
+
+std::string join_key(const std::string& prefix, const std::string& name) {
+  return prefix.empty() ? name : prefix + "." + name;
+}
+
+KeySpec KeySpec::prefixed(const std::string& prefix) const {
+  KeySpec copy = *this;
+  copy.name_ = join_key(prefix, name_);
+  return copy;
+}
+
+KeySpec KeySpec::with_default(Value default_value) const {
+  KeySpec copy = *this;
+  copy.default_ = std::move(default_value);
+  if (type_ == KeyType::kChoice) copy.require_default_among_choices();
+  return copy;
 }
 
 std::string KeySpec::describe_range() const {

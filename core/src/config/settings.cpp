@@ -16,7 +16,7 @@ const T& get_as(const Value& value, const std::string& key, const char* type) {
 
 }  // namespace
 
-const Value& Settings::find(const std::string& key) const {
+const Value& Settings::value(const std::string& key) const {
   auto it = values_.find(key);
   if (it == values_.end()) {
     throw std::logic_error(fmt::format("setting '{}' was not declared", path(key)));
@@ -25,22 +25,22 @@ const Value& Settings::find(const std::string& key) const {
 }
 
 bool Settings::boolean(const std::string& key) const {
-  return get_as<bool>(find(key), key, "bool");
+  return get_as<bool>(value(key), key, "bool");
 }
 std::int64_t Settings::integer(const std::string& key) const {
-  return get_as<std::int64_t>(find(key), key, "int");
+  return get_as<std::int64_t>(value(key), key, "int");
 }
 double Settings::real(const std::string& key) const {
-  return get_as<double>(find(key), key, "real");
+  return get_as<double>(value(key), key, "real");
 }
 const std::string& Settings::string(const std::string& key) const {
-  return get_as<std::string>(find(key), key, "string");
+  return get_as<std::string>(value(key), key, "string");
 }
 const std::vector<double>& Settings::reals(const std::string& key) const {
-  return get_as<std::vector<double>>(find(key), key, "list of real");
+  return get_as<std::vector<double>>(value(key), key, "list of real");
 }
 const std::vector<std::int64_t>& Settings::integers(const std::string& key) const {
-  return get_as<std::vector<std::int64_t>>(find(key), key, "list of int");
+  return get_as<std::vector<std::int64_t>>(value(key), key, "list of int");
 }
 
 SourceLocation Settings::where(const std::string& key) const {

@@ -1,32 +1,24 @@
 #include "mthrl/rl/net_keys.hpp"
 
-#include "mthrl/config/error.hpp"
+#include <utility>
+#include <vector>
 
 namespace mthrl::rl {
 
-std::vector<KeySpec> network_keys(const std::string& prefix, std::vector<std::int64_t> hidden,
-                                  const std::string& activation) {
+KeyTable<nn::MlpSpec> network_keys(const std::string& prefix) {
+  std::vector<std::pair<std::string, nn::Activation>> activations;
+  for (nn::Activation a :
+       {nn::Activation::kRelu, nn::Activation::kLeakyRelu, nn::Activation::kTanh,
+        nn::Activation::kSigmoid, nn::Activation::kSoftplus, nn::Activation::kIdentity}) {
+    activations.emplace_back(nn::to_string(a), a);
+  }
   return {
-      KeySpec::int_list(prefix + ".hidden", std::move(hidden))
+      KeySpec::int_list(prefix + ".hidden", &nn::MlpSpec::widths)
           .in_range(1, 65536)
           .doc("hidden layer widths of the " + prefix + " network"),
-      KeySpec::choice(prefix + ".activation", activation,
-                      {"relu", "leaky_relu", "tanh", "sigmoid", "softplus", "identity"})
+      KeySpec::choice(prefix + ".activation", &nn::MlpSpec::hidden_activation, activations)
           .doc("activation of the hidden layers"),
   };
-}
-
-std::vector<int> read_hidden(const Settings& s, const std::string& prefix) {
-  std::vector<int> hidden;
-  for (const std::int64_t w : s.integers(prefix + ".hidden")) hidden.push_back(static_cast<int>(w));
-  return hidden;
-}
-
-nn::MlpSpec read_hidden_network(const Settings& s, const std::string& prefix) {
-  nn::MlpSpec spec;
-  spec.widths = read_hidden(s, prefix);
-  spec.hidden_activation = *nn::parse_activation(s.string(prefix + ".activation"));
-  return spec;
 }
 
 nn::MlpSpec sized_network(nn::MlpSpec hidden, int inputs, int outputs,
@@ -37,32 +29,28 @@ nn::MlpSpec sized_network(nn::MlpSpec hidden, int inputs, int outputs,
   return hidden;
 }
 
-std::vector<KeySpec> adam_keys(const std::string& prefix, double lr, double grad_clip) {
-  return {
-      KeySpec::real(prefix + ".lr", lr).above(0).doc("Adam learning rate of the " + prefix),
-      KeySpec::real(prefix + ".lr_final", -1)
+KeyTable<nn::AdamOptions> adam_keys(const std::string& prefix) {
+  KeyTable<nn::LrSchedule> rate = {
+      KeySpec::real("lr", &nn::LrSchedule::initial)
+          .above(0)
+          .doc("Adam learning rate of the " + prefix),
+      // A constant schedule shows -1, "same as lr"; lr is written first.
+      KeySpec::real<nn::LrSchedule>(
+          "lr_final", [](const nn::LrSchedule& s) { return s.final == s.initial ? -1.0 : s.final; },
+          [](nn::LrSchedule& s, double final) { s.final = final < 0 ? s.initial : final; })
           .doc("learning rate after lr_decay_steps updates (linear decay); < 0: same as lr"),
-      KeySpec::integer(prefix + ".lr_decay_steps", 0)
+      KeySpec::integer("lr_decay_steps", &nn::LrSchedule::decay_steps)
           .at_least(0)
           .doc("updates over which the learning rate decays; 0: constant"),
-      KeySpec::real(prefix + ".grad_clip", grad_clip)
-          .at_least(0)
-          .doc("global gradient-norm clip of the " + prefix + "; 0: none"),
   };
-}
-
-nn::AdamOptions read_adam(const Settings& s, const std::string& prefix) {
-  const double lr = s.real(prefix + ".lr");
-  const double final = s.real(prefix + ".lr_final");
-  nn::AdamOptions adam;
-  adam.lr =
-      nn::LrSchedule::linear(lr, final < 0 ? lr : final, s.integer(prefix + ".lr_decay_steps"));
-  std::string error;
-  if (!adam.lr.is_valid(&error)) {
-    const std::string key = prefix + ".lr_final";
-    throw ConfigError(s.where(key), s.path(key), error);
-  }
-  return adam;
+  rate.check("lr_final", [](const nn::LrSchedule& s) {
+    std::string error;
+    s.is_valid(&error);
+    return error;
+  });
+  KeyTable<nn::AdamOptions> table;
+  table.include(prefix, &nn::AdamOptions::lr, rate);
+  return table;
 }
 
 }  // namespace mthrl::rl

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mthrl/config/error.hpp"
-
 namespace mthrl::rl {
 
 double Schedule::at(std::int64_t step) const {
@@ -43,37 +41,29 @@ std::string_view to_string(ScheduleKind kind) {
   return "?";
 }
 
-std::vector<KeySpec> schedule_keys(const std::string& prefix, const Schedule& d,
-                                   const std::string& what, double lo, double hi) {
-  return {
-      KeySpec::choice(prefix + ".schedule", std::string(to_string(d.kind)),
-                      {"constant", "linear", "exponential"})
+KeyTable<Schedule> schedule_keys(const std::string& what, double lo, double hi) {
+  std::vector<std::pair<std::string, ScheduleKind>> kinds;
+  for (ScheduleKind k :
+       {ScheduleKind::kConstant, ScheduleKind::kLinear, ScheduleKind::kExponential}) {
+    kinds.emplace_back(to_string(k), k);
+  }
+  KeyTable<Schedule> table = {
+      KeySpec::choice("schedule", &Schedule::kind, kinds)
           .doc("how the " + what + " changes with the step count"),
-      KeySpec::real(prefix + ".initial", d.initial).in_range(lo, hi).doc(what + " at step 0"),
-      KeySpec::real(prefix + ".final", d.final)
+      KeySpec::real("initial", &Schedule::initial).in_range(lo, hi).doc(what + " at step 0"),
+      KeySpec::real("final", &Schedule::final)
           .in_range(lo, hi)
           .doc(what + " after decay_steps (unused when constant)"),
-      KeySpec::integer(prefix + ".decay_steps", d.decay_steps)
+      KeySpec::integer("decay_steps", &Schedule::decay_steps)
           .at_least(0)
           .doc("steps from initial to final"),
   };
-}
-
-Schedule read_schedule(const Settings& s, const std::string& prefix) {
-  Schedule out;
-  const std::string& kind = s.string(prefix + ".schedule");
-  out.kind = kind == "linear"        ? ScheduleKind::kLinear
-             : kind == "exponential" ? ScheduleKind::kExponential
-                                     : ScheduleKind::kConstant;
-  out.initial = s.real(prefix + ".initial");
-  out.final = s.real(prefix + ".final");
-  out.decay_steps = s.integer(prefix + ".decay_steps");
-  std::string error;
-  if (!out.is_valid(&error)) {
-    const std::string key = prefix + ".initial";
-    throw ConfigError(s.where(key), s.path(key), error);
-  }
-  return out;
+  table.check("initial", [](const Schedule& s) {
+    std::string error;
+    s.is_valid(&error);
+    return error;
+  });
+  return table;
 }
 
 }  // namespace mthrl::rl

@@ -15,26 +15,19 @@ bool TargetSync::after_update(std::int64_t update, const nn::ParameterList<float
   return true;
 }
 
-std::vector<KeySpec> target_sync_keys(const TargetSync& d) {
-  return {
-      KeySpec::choice("target.update", d.mode == TargetMode::kPolyak ? "polyak" : "hard",
-                      {"polyak", "hard"})
+const KeyTable<TargetSync>& target_sync_keys() {
+  static const KeyTable<TargetSync> table = {
+      KeySpec::choice("update", &TargetSync::mode,
+                      {{"polyak", TargetMode::kPolyak}, {"hard", TargetMode::kHard}})
           .doc("target network update: Polyak averaging every step, or a copy every period"),
-      KeySpec::real("target.tau", d.tau)
+      KeySpec::real("tau", &TargetSync::tau)
           .in_range(0, 1)
           .doc("Polyak rate: target = (1 - tau) target + tau online"),
-      KeySpec::integer("target.period", d.period)
+      KeySpec::integer("period", &TargetSync::period)
           .at_least(1)
           .doc("gradient steps between hard target copies"),
   };
-}
-
-TargetSync read_target_sync(const Settings& s) {
-  TargetSync out;
-  out.mode = s.string("target.update") == "hard" ? TargetMode::kHard : TargetMode::kPolyak;
-  out.tau = s.real("target.tau");
-  out.period = s.integer("target.period");
-  return out;
+  return table;
 }
 
 }  // namespace mthrl::rl

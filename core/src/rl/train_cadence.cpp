@@ -9,26 +9,19 @@ int TrainCadence::due(std::int64_t observed, std::int64_t stored, std::int64_t b
   return gradient_steps;
 }
 
-std::vector<KeySpec> train_cadence_keys(const TrainCadence& d) {
-  return {
-      KeySpec::integer("train.start", d.start)
+const KeyTable<TrainCadence>& train_cadence_keys() {
+  static const KeyTable<TrainCadence> table = {
+      KeySpec::integer("start", &TrainCadence::start)
           .at_least(0)
           .doc("transitions stored before the first gradient step (warm-up)"),
-      KeySpec::integer("train.every", d.every)
+      KeySpec::integer("every", &TrainCadence::every)
           .at_least(1)
           .doc("observed transitions between training rounds"),
-      KeySpec::integer("train.gradient_steps", d.gradient_steps)
+      KeySpec::integer("gradient_steps", &TrainCadence::gradient_steps)
           .in_range(1, 1000)
           .doc("gradient steps per training round"),
   };
-}
-
-TrainCadence read_train_cadence(const Settings& s) {
-  TrainCadence out;
-  out.start = s.integer("train.start");
-  out.every = s.integer("train.every");
-  out.gradient_steps = static_cast<int>(s.integer("train.gradient_steps"));
-  return out;
+  return table;
 }
 
 }  // namespace mthrl::rl

@@ -2,184 +2,224 @@
 
 #include <fmt/format.h>
 
-#include "mthrl/config/error.hpp"
+#include <string>
+#include <vector>
 
 namespace highway {
 namespace {
 
+using mthrl::BoundKey;
 using mthrl::KeySpec;
+using mthrl::KeyTable;
 
-[[noreturn]] void fail(const mthrl::Settings& s, const std::string& key, const std::string& what) {
-  throw mthrl::ConfigError(s.where(key), s.path(key), what);
+// A [low, high] list bound to two fields of T.
+template <class T>
+BoundKey<T> range_key(const std::string& name, double T::*low, double T::*high) {
+  return KeySpec::real_list<T>(
+             name,
+             [low, high](const T& o) {
+               return std::vector<double>{o.*low, o.*high};
+             },
+             [low, high](T& o, std::vector<double> r) {
+               o.*low = r[0];
+               o.*high = r[1];
+             })
+      .length(2);
 }
 
-// A [low, high] pair with low <= high.
-void read_range(const mthrl::Settings& s, const std::string& key, double* low, double* high) {
-  const std::vector<double>& r = s.reals(key);
-  if (!(r[0] <= r[1]))
-    fail(s, key, fmt::format("must be [low, high] with low <= high, got [{}, {}]", r[0], r[1]));
-  *low = r[0];
-  *high = r[1];
+// The rule of a range_key: low <= high.
+template <class T>
+typename KeyTable<T>::Rule ordered(double T::*low, double T::*high) {
+  return [low, high](const T& o) {
+    if (o.*low <= o.*high) return std::string();
+    return fmt::format("must be [low, high] with low <= high, got [{}, {}]", o.*low, o.*high);
+  };
 }
 
-}  // namespace
-
-std::vector<KeySpec> highway_keys() {
+KeyTable<PaperRewardParams> paper_reward_keys() {
+  using O = PaperRewardParams;
   return {
-      KeySpec::choice("scenario", "paper", {"paper", "highway_env"})
-          .doc("initial traffic: the paper's (ahead and behind, V/C density) or highway-env's "
-               "create_random"),
-      KeySpec::choice("parity", "auto", {"auto", "on", "off"})
-          .doc("highway-env quirks (ego without target speed, persisting speed clip); auto = on "
-               "for scenario highway_env, off for paper"),
-      KeySpec::integer("lanes", 3).at_least(1).doc("number of lanes"),
-      KeySpec::real("lane_width", 4.0).above(0).doc("lane width [m]"),
-      KeySpec::real("road_length", 10000.0).above(0).doc("road length [m]"),
-      KeySpec::real("speed_limit", 30.0).above(0).doc("speed limit of every lane [m/s]"),
-      KeySpec::integer("simulation_frequency", 10).at_least(1).doc("simulation frames per second"),
-      KeySpec::integer("policy_frequency", 10)
-          .at_least(1)
-          .doc("control steps per second (step() advances 1/policy_frequency s)"),
-      KeySpec::real("duration", 100.0).above(0).doc("episode time limit (truncation) [s]"),
-      KeySpec::boolean("terminate_off_road", true)
-          .doc("leaving the road ends the episode (highway-env: false)"),
-      KeySpec::real("ego_target_speed", 18.0)
-          .above(0)
-          .doc("the ego's target speed other vehicles' MOBIL assumes when parity is off [m/s]"),
-      KeySpec::real("action.max_steering", 0.52359877559829882)
-          .above(0)
-          .doc("steering bound of the action [rad] (paper: pi/6)"),
-      KeySpec::real("action.max_acceleration", 3.0)
-          .above(0)
-          .doc("acceleration bound of the action [m/s^2] (paper: 3)"),
-      KeySpec::choice("observation", "paper", {"paper", "kinematics"})
-          .doc("paper: Eq. 17 state (42 values); kinematics: highway-env's 5x5 Kinematics"),
-      KeySpec::real("observation_behind", 80.0).at_least(0).doc("paper state range behind [m]"),
-      KeySpec::real("observation_ahead", 160.0).above(0).doc("paper state range ahead [m]"),
-      KeySpec::choice("reward.model", "paper", {"paper", "highway_env"})
-          .doc("paper: Eq. 19 without the safety terms; highway_env: highway-v0's reward"),
-      KeySpec::real("reward.violation", -10.0).doc("paper: weight of the violation flag"),
-      KeySpec::real("reward.target_speed", 18.0).above(0).doc("paper: v* [m/s]"),
-      KeySpec::real("reward.min_speed", 5.0).above(0).doc("paper: v_p [m/s]"),
-      KeySpec::real("reward.efficiency", 1.0).doc("paper: weight of R_e"),
-      KeySpec::real("reward.steering", 0.5).doc("paper: weight of |steering|"),
-      KeySpec::real("reward.steering_change", 0.2).doc("paper: weight of |steering change|"),
-      KeySpec::real("reward.acceleration", 0.5).doc("paper: weight of |acceleration|"),
-      KeySpec::real("reward.acceleration_change", 0.2)
+      KeySpec::real("violation", &O::violation).doc("paper: weight of the violation flag"),
+      KeySpec::real("target_speed", &O::target_speed).above(0).doc("paper: v* [m/s]"),
+      KeySpec::real("min_speed", &O::min_speed).above(0).doc("paper: v_p [m/s]"),
+      KeySpec::real("efficiency", &O::efficiency).doc("paper: weight of R_e"),
+      KeySpec::real("steering", &O::steering).doc("paper: weight of |steering|"),
+      KeySpec::real("steering_change", &O::steering_change)
+          .doc("paper: weight of |steering change|"),
+      KeySpec::real("acceleration", &O::acceleration).doc("paper: weight of |acceleration|"),
+      KeySpec::real("acceleration_change", &O::acceleration_change)
           .doc("paper: weight of |acceleration change|"),
-      KeySpec::real("reward.collision", -1.0).doc("highway_env: collision_reward"),
-      KeySpec::real("reward.right_lane", 0.1).doc("highway_env: right_lane_reward"),
-      KeySpec::real("reward.high_speed", 0.4).doc("highway_env: high_speed_reward"),
-      KeySpec::real_list("reward.speed_range", {20.0, 30.0})
-          .length(2)
+  };
+}
+
+KeyTable<HighwayEnvRewardParams> highway_env_reward_keys() {
+  using O = HighwayEnvRewardParams;
+  KeyTable<O> t = {
+      KeySpec::real("collision", &O::collision).doc("highway_env: collision_reward"),
+      KeySpec::real("right_lane", &O::right_lane).doc("highway_env: right_lane_reward"),
+      KeySpec::real("high_speed", &O::high_speed).doc("highway_env: high_speed_reward"),
+      range_key("speed_range", &O::speed_low, &O::speed_high)
           .doc("highway_env: reward_speed_range [m/s]"),
-      KeySpec::real("paper.vc_ratio", 0.3).above(0).doc("traffic density as a V/C ratio"),
-      KeySpec::real("paper.capacity", 2000.0).above(0).doc("lane capacity C [vehicles/h/lane]"),
-      KeySpec::real_list("paper.speed_range", {15.0, 25.0})
-          .length(2)
+  };
+  t.check("speed_range", ordered(&O::speed_low, &O::speed_high));
+  t.check("speed_range", [](const O& o) {
+    return o.speed_low < o.speed_high ? std::string() : std::string("low must be < high");
+  });
+  return t;
+}
+
+KeyTable<PaperTraffic> paper_traffic_keys() {
+  using O = PaperTraffic;
+  KeyTable<O> t = {
+      KeySpec::real("vc_ratio", &O::vc_ratio).above(0).doc("traffic density as a V/C ratio"),
+      KeySpec::real("capacity", &O::capacity).above(0).doc("lane capacity C [vehicles/h/lane]"),
+      range_key("speed_range", &O::speed_min, &O::speed_max)
           .at_least(0)
           .doc("initial speeds U(low, high) of every vehicle [m/s]"),
-      KeySpec::real("paper.spawn_behind", 200.0).at_least(0).doc("spawn window behind the ego [m]"),
-      KeySpec::real("paper.spawn_ahead", 600.0).above(0).doc("spawn window ahead of the ego [m]"),
-      KeySpec::real("paper.min_gap", 10.0)
+      KeySpec::real("spawn_behind", &O::spawn_behind)
+          .at_least(0)
+          .doc("spawn window behind the ego [m]"),
+      KeySpec::real("spawn_ahead", &O::spawn_ahead)
+          .above(0)
+          .doc("spawn window ahead of the ego [m]"),
+      KeySpec::real("min_gap", &O::min_gap)
           .at_least(0)
           .doc("minimum bumper-to-bumper gap at spawn [m]"),
-      KeySpec::integer("highway_env.vehicles_count", 20)
+  };
+  t.check("speed_range", ordered(&O::speed_min, &O::speed_max));
+  t.check("speed_range", [](const O& o) {
+    return o.speed_max > 0 ? std::string() : std::string("the mean speed must be > 0");
+  });
+  return t;
+}
+
+KeyTable<HighwayEnvTraffic> highway_env_traffic_keys() {
+  using O = HighwayEnvTraffic;
+  return {
+      KeySpec::integer("vehicles_count", &O::vehicles_count)
           .at_least(0)
           .doc("other vehicles (highway-v0: 50, highway-fast-v0: 20)"),
-      KeySpec::real("highway_env.vehicles_density", 1.0).above(0).doc("vehicles_density"),
-      KeySpec::real("highway_env.ego_spacing", 1.5).above(0).doc("ego_spacing"),
-      KeySpec::integer("highway_env.initial_lane", -1)
+      KeySpec::real("vehicles_density", &O::vehicles_density).above(0).doc("vehicles_density"),
+      KeySpec::real("ego_spacing", &O::ego_spacing).above(0).doc("ego_spacing"),
+      KeySpec::integer("initial_lane", &O::initial_lane)
           .at_least(-1)
           .doc("initial_lane_id of the ego; -1 = random"),
-      KeySpec::boolean("highway_env.others_check_collisions", true)
+      KeySpec::boolean("others_check_collisions", &O::others_check_collisions)
           .doc("other vehicles collide among themselves (highway-fast-v0: false)"),
   };
 }
 
-HighwayConfig read_highway_config(const mthrl::Settings& s) {
-  HighwayConfig c;
-  c.scenario = s.string("scenario") == "paper" ? Scenario::kPaper : Scenario::kHighwayEnv;
-  const std::string& parity = s.string("parity");
-  c.parity = parity == "on" || (parity == "auto" && c.scenario == Scenario::kHighwayEnv);
-  c.lanes = static_cast<int>(s.integer("lanes"));
-  c.lane_width = s.real("lane_width");
-  c.road_length = s.real("road_length");
-  c.speed_limit = s.real("speed_limit");
-  c.simulation_frequency = static_cast<int>(s.integer("simulation_frequency"));
-  c.policy_frequency = static_cast<int>(s.integer("policy_frequency"));
-  if (c.simulation_frequency % c.policy_frequency != 0) {
-    fail(s, "simulation_frequency",
-         fmt::format("must be a multiple of policy_frequency ({}), got {}", c.policy_frequency,
-                     c.simulation_frequency));
-  }
-  c.duration = s.real("duration");
-  c.terminate_off_road = s.boolean("terminate_off_road");
-  c.ego.has_target_speed = !c.parity;
-  c.ego.target_speed = s.real("ego_target_speed");
-  c.ego.clip_persists = c.parity;
-  c.max_steering = s.real("action.max_steering");
-  c.max_acceleration = s.real("action.max_acceleration");
-
-  c.observation =
-      s.string("observation") == "paper" ? ObservationModel::kPaper : ObservationModel::kKinematics;
-  c.paper_observation.behind = s.real("observation_behind");
-  c.paper_observation.ahead = s.real("observation_ahead");
-
-  c.reward = s.string("reward.model") == "paper" ? RewardModel::kPaper : RewardModel::kHighwayEnv;
-  PaperRewardParams& pr = c.paper_reward;
-  pr.violation = s.real("reward.violation");
-  pr.target_speed = s.real("reward.target_speed");
-  pr.min_speed = s.real("reward.min_speed");
-  pr.efficiency = s.real("reward.efficiency");
-  pr.steering = s.real("reward.steering");
-  pr.steering_change = s.real("reward.steering_change");
-  pr.acceleration = s.real("reward.acceleration");
-  pr.acceleration_change = s.real("reward.acceleration_change");
-  HighwayEnvRewardParams& hr = c.highway_env_reward;
-  hr.collision = s.real("reward.collision");
-  hr.right_lane = s.real("reward.right_lane");
-  hr.high_speed = s.real("reward.high_speed");
-  read_range(s, "reward.speed_range", &hr.speed_low, &hr.speed_high);
-  if (!(hr.speed_low < hr.speed_high)) fail(s, "reward.speed_range", "low must be < high");
-  if (c.reward == RewardModel::kHighwayEnv && !(hr.collision < hr.high_speed + hr.right_lane)) {
-    fail(s, "reward.collision", "must be below high_speed + right_lane (the normalisation range)");
-  }
-
-  PaperTraffic& pt = c.paper_traffic;
-  pt.vc_ratio = s.real("paper.vc_ratio");
-  pt.capacity = s.real("paper.capacity");
-  read_range(s, "paper.speed_range", &pt.speed_min, &pt.speed_max);
-  if (!(pt.speed_max > 0)) fail(s, "paper.speed_range", "the mean speed must be > 0");
-  pt.spawn_behind = s.real("paper.spawn_behind");
-  pt.spawn_ahead = s.real("paper.spawn_ahead");
-  pt.min_gap = s.real("paper.min_gap");
-  if (c.scenario == Scenario::kPaper) {
-    if (kLength + pt.spawn_behind + pt.spawn_ahead >= c.road_length) {
-      fail(s, "paper.spawn_ahead",
-           fmt::format("the spawn window ({} m) does not fit on the road ({} m)",
-                       pt.spawn_behind + pt.spawn_ahead, c.road_length));
+// The combinations of keys that cannot work, each reported at the key named first.
+void add_combination_rules(KeyTable<HighwayConfig>& t) {
+  using C = HighwayConfig;
+  t.check("reward.collision", [](const C& c) {
+    const HighwayEnvRewardParams& r = c.highway_env_reward;
+    if (c.reward != RewardModel::kHighwayEnv || r.collision < r.high_speed + r.right_lane) {
+      return std::string();
     }
-    const int wanted = pt.vehicle_count(c.lanes), room = pt.max_vehicle_count(c.lanes);
-    if (wanted > room) {
-      fail(s, "paper.vc_ratio",
-           fmt::format("V/C {} needs {} vehicles but {} lanes x {} m hold at most {} with "
-                       "min_gap {} m",
-                       pt.vc_ratio, wanted, c.lanes, pt.spawn_behind + pt.spawn_ahead, room,
-                       pt.min_gap));
+    return std::string("must be below high_speed + right_lane (the normalisation range)");
+  });
+  t.check("paper.spawn_ahead", [](const C& c) {
+    const PaperTraffic& p = c.paper_traffic;
+    if (c.scenario != Scenario::kPaper ||
+        kLength + p.spawn_behind + p.spawn_ahead < c.road_length) {
+      return std::string();
     }
-  }
+    return fmt::format("the spawn window ({} m) does not fit on the road ({} m)",
+                       p.spawn_behind + p.spawn_ahead, c.road_length);
+  });
+  t.check("paper.vc_ratio", [](const C& c) {
+    const PaperTraffic& p = c.paper_traffic;
+    const int wanted = p.vehicle_count(c.lanes), room = p.max_vehicle_count(c.lanes);
+    if (c.scenario != Scenario::kPaper || wanted <= room) return std::string();
+    return fmt::format(
+        "V/C {} needs {} vehicles but {} lanes x {} m hold at most {} with min_gap {} m",
+        p.vc_ratio, wanted, c.lanes, p.spawn_behind + p.spawn_ahead, room, p.min_gap);
+  });
+  t.check("highway_env.initial_lane", [](const C& c) {
+    const int lane = c.highway_env_traffic.initial_lane;
+    if (lane < c.lanes) return std::string();
+    return fmt::format("must be < lanes ({}), got {}", c.lanes, lane);
+  });
+}
 
-  HighwayEnvTraffic& ht = c.highway_env_traffic;
-  ht.vehicles_count = static_cast<int>(s.integer("highway_env.vehicles_count"));
-  ht.vehicles_density = s.real("highway_env.vehicles_density");
-  ht.ego_spacing = s.real("highway_env.ego_spacing");
-  ht.initial_lane = static_cast<int>(s.integer("highway_env.initial_lane"));
-  if (ht.initial_lane >= c.lanes) {
-    fail(s, "highway_env.initial_lane",
-         fmt::format("must be < lanes ({}), got {}", c.lanes, ht.initial_lane));
-  }
-  ht.others_check_collisions = s.boolean("highway_env.others_check_collisions");
+KeyTable<HighwayConfig> make_highway_keys() {
+  using C = HighwayConfig;
+  KeyTable<C> t = {
+      KeySpec::choice("scenario", &C::scenario,
+                      {{"paper", Scenario::kPaper}, {"highway_env", Scenario::kHighwayEnv}})
+          .doc("initial traffic: the paper's (ahead and behind, V/C density) or highway-env's "
+               "create_random"),
+      KeySpec::choice("parity", &C::parity,
+                      {{"auto", Parity::kAuto}, {"on", Parity::kOn}, {"off", Parity::kOff}})
+          .doc("highway-env quirks (ego without target speed, persisting speed clip); auto = on "
+               "for scenario highway_env, off for paper"),
+      KeySpec::integer("lanes", &C::lanes).at_least(1).doc("number of lanes"),
+      KeySpec::real("lane_width", &C::lane_width).above(0).doc("lane width [m]"),
+      KeySpec::real("road_length", &C::road_length).above(0).doc("road length [m]"),
+      KeySpec::real("speed_limit", &C::speed_limit).above(0).doc("speed limit of every lane [m/s]"),
+      KeySpec::integer("simulation_frequency", &C::simulation_frequency)
+          .at_least(1)
+          .doc("simulation frames per second"),
+      KeySpec::integer("policy_frequency", &C::policy_frequency)
+          .at_least(1)
+          .doc("control steps per second (step() advances 1/policy_frequency s)"),
+      KeySpec::real("duration", &C::duration).above(0).doc("episode time limit (truncation) [s]"),
+      KeySpec::boolean("terminate_off_road", &C::terminate_off_road)
+          .doc("leaving the road ends the episode (highway-env: false)"),
+  };
+  t.check("simulation_frequency", [](const C& c) {
+    if (c.simulation_frequency % c.policy_frequency == 0) return std::string();
+    return fmt::format("must be a multiple of policy_frequency ({}), got {}", c.policy_frequency,
+                       c.simulation_frequency);
+  });
+  t.include(&C::ego, KeyTable<EgoModel>{
+                         KeySpec::real("ego_target_speed", &EgoModel::target_speed)
+                             .above(0)
+                             .doc("the ego's target speed other vehicles' MOBIL assumes when "
+                                  "parity is off [m/s]"),
+                     });
+  t.add(KeySpec::real("action.max_steering", &C::max_steering)
+            .above(0)
+            .doc("steering bound of the action [rad] (paper: pi/6)"));
+  t.add(KeySpec::real("action.max_acceleration", &C::max_acceleration)
+            .above(0)
+            .doc("acceleration bound of the action [m/s^2] (paper: 3)"));
+  t.add(KeySpec::choice(
+            "observation", &C::observation,
+            {{"paper", ObservationModel::kPaper}, {"kinematics", ObservationModel::kKinematics}})
+            .doc("paper: Eq. 17 state (42 values); kinematics: highway-env's 5x5 Kinematics"));
+  t.include(&C::paper_observation,
+            KeyTable<PaperObservationParams>{
+                KeySpec::real("observation_behind", &PaperObservationParams::behind)
+                    .at_least(0)
+                    .doc("paper state range behind [m]"),
+                KeySpec::real("observation_ahead", &PaperObservationParams::ahead)
+                    .above(0)
+                    .doc("paper state range ahead [m]"),
+            });
+  t.add(KeySpec::choice("reward.model", &C::reward,
+                        {{"paper", RewardModel::kPaper}, {"highway_env", RewardModel::kHighwayEnv}})
+            .doc("paper: Eq. 19 without the safety terms; highway_env: highway-v0's reward"));
+  t.include("reward", &C::paper_reward, paper_reward_keys());
+  t.include("reward", &C::highway_env_reward, highway_env_reward_keys());
+  t.include("paper", &C::paper_traffic, paper_traffic_keys());
+  t.include("highway_env", &C::highway_env_traffic, highway_env_traffic_keys());
+  add_combination_rules(t);
+  return t;
+}
+
+}  // namespace
+
+const KeyTable<HighwayConfig>& highway_keys() {
+  static const KeyTable<HighwayConfig> table = make_highway_keys();
+  return table;
+}
+
+HighwayConfig read_highway_config(const mthrl::Settings& settings) {
+  HighwayConfig c = highway_keys().read(settings);
+  c.ego.has_target_speed = !c.parity_on();
+  c.ego.clip_persists = c.parity_on();
   return c;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The configuration keys of the `highway` env and their translation into simulator options.
+// The configuration keys of the `highway` env, each bound to the field of HighwayConfig it sets.
 // Every key is documented in README.md; impossible combinations (a density the spawn window
 // cannot hold, a simulation frequency that is not a multiple of the policy frequency, ...) are
 // reported as mthrl::ConfigError at the offending key.
@@ -7,8 +7,7 @@
 #include <vector>
 
 #include "highway_env_reward.hpp"
-#include "mthrl/config/key_spec.hpp"
-#include "mthrl/config/settings.hpp"
+#include "mthrl/config/key_table.hpp"
 #include "paper_observation.hpp"
 #include "paper_reward.hpp"
 #include "simulation.hpp"
@@ -19,10 +18,12 @@ namespace highway {
 enum class Scenario { kPaper, kHighwayEnv };
 enum class ObservationModel { kPaper, kKinematics };
 enum class RewardModel { kPaper, kHighwayEnv };
+// highway-env's quirks (see README); kAuto: on for Scenario::kHighwayEnv, off for kPaper.
+enum class Parity { kAuto, kOn, kOff };
 
 struct HighwayConfig {
   Scenario scenario = Scenario::kPaper;
-  bool parity = false;  // highway-env's quirks (see README)
+  Parity parity = Parity::kAuto;
   int lanes = 3;
   double lane_width = 4.0, road_length = 10000.0, speed_limit = 30.0;
   int simulation_frequency = 10, policy_frequency = 10;
@@ -38,12 +39,19 @@ struct HighwayConfig {
   PaperTraffic paper_traffic;
   HighwayEnvTraffic highway_env_traffic;
   EgoModel ego;
+
+  // Whether the quirks are on, `parity` resolved against the scenario.
+  bool parity_on() const {
+    return parity == Parity::kOn || (parity == Parity::kAuto && scenario == Scenario::kHighwayEnv);
+  }
 };
 
-// The declared keys, in the order `mthrl plugins highway` lists them.
-std::vector<mthrl::KeySpec> highway_keys();
+// The declared keys, in the order `mthrl plugins highway` lists them, and the rules on their
+// combinations.
+const mthrl::KeyTable<HighwayConfig>& highway_keys();
 
-// Reads validated settings; throws mthrl::ConfigError for impossible combinations.
+// Reads validated settings and sets what parity implies (the ego model); throws
+// mthrl::ConfigError for impossible combinations.
 HighwayConfig read_highway_config(const mthrl::Settings& settings);
 
 }  // namespace highway

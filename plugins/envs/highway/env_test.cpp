@@ -46,9 +46,9 @@ TEST(HighwayConfig, RejectsImpossibleSettings) {
 }
 
 TEST(HighwayConfig, ParitySwitchFollowsScenario) {
-  EXPECT_FALSE(highway_config("").parity);
-  EXPECT_TRUE(highway_config("scenario: highway_env").parity);
-  EXPECT_FALSE(highway_config("scenario: highway_env\nparity: off").parity);
+  EXPECT_FALSE(highway_config("").parity_on());
+  EXPECT_TRUE(highway_config("scenario: highway_env").parity_on());
+  EXPECT_FALSE(highway_config("scenario: highway_env\nparity: off").parity_on());
   const HighwayConfig paper = highway_config("");
   EXPECT_TRUE(paper.ego.has_target_speed);
   EXPECT_EQ(paper.ego.target_speed, 18.0);

@@ -17,7 +17,7 @@ const mthrl::PluginDescriptor& describe() {
     d.version = "1.0.0";
     d.summary =
         "Highway-Env-equivalent multi-lane highway (highway-env 1.12.1 parity, paper scenario)";
-    d.keys = highway::highway_keys();
+    d.keys = highway::highway_keys().specs();
     d.create = [](const mthrl::Settings& settings) -> std::unique_ptr<mthrl::PluginObject> {
       return std::make_unique<highway::HighwayEnvironment>(highway::read_highway_config(settings));
     };

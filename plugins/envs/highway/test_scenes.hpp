@@ -14,7 +14,7 @@ namespace highway::testing {
 inline HighwayConfig highway_config(const std::string& yaml) {
   mthrl::PluginDescriptor d;
   d.name = "highway";
-  d.keys = highway_keys();
+  d.keys = highway_keys().specs();
   return read_highway_config(mthrl::make_settings(d, yaml, "env"));
 }
 

@@ -10,15 +10,19 @@ namespace mthrl::continuous {
 
 namespace {
 
-std::vector<KeySpec> keys() {
-  std::vector<KeySpec> k = guidance::path_keys();
-  guidance::append_keys(k, guidance::distance_bound_keys());
-  return k;
+const KeyTable<Options>& keys() {
+  static const KeyTable<Options> table = [] {
+    KeyTable<Options> t;
+    t.include("path", &Options::sampling, guidance::sampling_keys());
+    t.include("encoding", &Options::encoding, guidance::encoding_keys());
+    t.include("bounds", &Options::bounds, guidance::distance_bound_keys());
+    return t;
+  }();
+  return table;
 }
 
 std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<ContinuousGuidance>(Options{
-      guidance::read_sampling(s), guidance::read_encoding(s), guidance::read_distance_bounds(s)});
+  return std::make_unique<ContinuousGuidance>(keys().read(s));
 }
 
 }  // namespace
@@ -28,7 +32,7 @@ const PluginDescriptor& describe() {
                                   "continuous",
                                   "1.0.0",
                                   "continuous target-point guidance: closed-form quintic path",
-                                  keys(),
+                                  keys().specs(),
                                   create,
                                   {}};
   return d;

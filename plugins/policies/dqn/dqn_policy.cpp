@@ -11,8 +11,8 @@ void DqnPolicy::setup(const PolicySetup& setup) {
   if (setup.observation_size < 1) throw std::invalid_argument("dqn: empty observation");
   options_count_ = setup.options;
   std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));
-  const QNetworkSpec spec{static_cast<int>(setup.observation_size), setup.options, options_.hidden,
-                          options_.activation, options_.dueling};
+  const QNetworkSpec spec{static_cast<int>(setup.observation_size), setup.options,
+                          options_.q.widths, options_.q.hidden_activation, options_.dueling};
   q_.emplace(spec, init);
   q_target_.emplace(*q_);
   adam_ = std::make_unique<nn::Adam>(q_->parameters(), options_.adam);

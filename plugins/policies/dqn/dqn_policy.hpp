@@ -15,8 +15,8 @@ namespace mthrl::dqn {
 enum class Loss { kHuber, kMse };
 
 struct Options {
-  std::vector<int> hidden = {256, 256};
-  nn::Activation activation = nn::Activation::kRelu;
+  // Hidden widths and activation of the Q network; its sizes are set in setup().
+  nn::MlpSpec q = {.widths = {256, 256}, .hidden_activation = nn::Activation::kRelu};
   bool dueling = false;
   nn::AdamOptions adam = {.lr = nn::LrSchedule::constant(1e-4)};
   double grad_clip = 10;  // global norm; 0: none

@@ -100,7 +100,7 @@ rl::ReplayBatch hand_batch() {
 TEST(PolicyDqn, DoubleTargetsByHand) {
   auto policy = make("{q: {hidden: [1]}, gamma: 0.9}", 1, 2, 0);
   Options o = policy->options();
-  o.hidden = {};
+  o.q.widths = {};
   DqnPolicy linear(o);
   linear.setup(
       {.observation_size = 1, .options = 2, .option_params = {}, .continuous = {}, .seed = 0});

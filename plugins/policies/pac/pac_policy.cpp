@@ -8,20 +8,7 @@
 
 namespace mthrl::pac {
 
-namespace {
-
-nn::MlpSpec network(int inputs, const std::vector<int>& hidden, int outputs,
-                    nn::Activation activation, nn::Activation output) {
-  nn::MlpSpec spec;
-  spec.widths = {inputs};
-  spec.widths.insert(spec.widths.end(), hidden.begin(), hidden.end());
-  spec.widths.push_back(outputs);
-  spec.hidden_activation = activation;
-  spec.output_activation = output;
-  return spec;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void PacPolicy::setup(const PolicySetup& setup) {
   if (setup.options < 1 || setup.option_params.size() != static_cast<std::size_t>(setup.options)) {
@@ -34,10 +21,9 @@ void PacPolicy::setup(const PolicySetup& setup) {
   const nn::Activation out =
       options_.bounds == BoundMode::kTanh ? nn::Activation::kTanh : nn::Activation::kIdentity;
   std::mt19937_64 init(rl::derive_seed(setup.seed, "init"));
-  actor_.emplace(network(obs, options_.actor_hidden, space_.size(), options_.activation, out),
-                 init);
-  critic_.emplace(network(obs + space_.size(), options_.critic_hidden, setup.options,
-                          options_.critic_activation, nn::Activation::kIdentity),
+  actor_.emplace(rl::sized_network(options_.actor, obs, space_.size(), out), init);
+  critic_.emplace(rl::sized_network(options_.critic, obs + space_.size(), setup.options,
+                                    nn::Activation::kIdentity),
                   init);
   actor_target_.emplace(*actor_);
   critic_target_.emplace(*critic_);

@@ -16,10 +16,9 @@ namespace mthrl::pac {
 enum class BoundMode { kTanh, kInvertingGradients };
 
 struct Options {
-  std::vector<int> actor_hidden = {256, 128};
-  std::vector<int> critic_hidden = {256, 128};
-  nn::Activation activation = nn::Activation::kRelu;  // of the actor's hidden layers
-  nn::Activation critic_activation = nn::Activation::kRelu;
+  // Hidden widths and activations; the input and output sizes are set in setup().
+  nn::MlpSpec actor = {.widths = {256, 128}, .hidden_activation = nn::Activation::kRelu};
+  nn::MlpSpec critic = {.widths = {256, 128}, .hidden_activation = nn::Activation::kRelu};
   nn::AdamOptions actor_adam = {.lr = nn::LrSchedule::constant(1e-4)};
   nn::AdamOptions critic_adam = {.lr = nn::LrSchedule::constant(1e-4)};
   double actor_grad_clip = 10;  // 0: none

@@ -2,6 +2,7 @@
 // pluggable bootstrap target. See README.md.
 
 #include <memory>
+#include <optional>
 
 #include "sac_learner.hpp"
 
@@ -9,29 +10,31 @@ namespace mthrl::sac {
 
 namespace {
 
-std::vector<KeySpec> keys() {
-  const SacOptions d;
-  std::vector<KeySpec> k = {
-      KeySpec::real("alpha_lr", 3e-4).above(0).doc("temperature Adam learning rate"),
-      KeySpec::real("initial_alpha", d.initial_alpha).above(0).doc("starting temperature"),
-      KeySpec::boolean("auto_alpha", d.auto_alpha).doc("tune alpha towards the target entropy"),
-      KeySpec::real("target_entropy", 0)
-          .doc("target entropy; 0 means -dim(action), the usual choice"),
-  };
-  // gamma, batch_size, buffer_size, actor.*, critic.*, train.*, target.*: shared with td3.
-  const std::vector<KeySpec> shared = rl::actor_critic_keys(d);
-  k.insert(k.end(), shared.begin(), shared.end());
-  return k;
+const KeyTable<SacOptions>& keys() {
+  using O = SacOptions;
+  static const KeyTable<O> table = [] {
+    KeyTable<O> t = {
+        KeySpec::real<O>(
+            "alpha_lr", [](const O& o) { return o.alpha_adam.lr.initial; },
+            [](O& o, double lr) { o.alpha_adam.lr = nn::LrSchedule::constant(lr); })
+            .above(0)
+            .doc("temperature Adam learning rate"),
+        KeySpec::real("initial_alpha", &O::initial_alpha).above(0).doc("starting temperature"),
+        KeySpec::boolean("auto_alpha", &O::auto_alpha).doc("tune alpha towards the target entropy"),
+        KeySpec::real<O>(
+            "target_entropy", [](const O& o) { return o.target_entropy.value_or(0); },
+            [](O& o, double h) { o.target_entropy = h != 0 ? std::optional(h) : std::nullopt; })
+            .doc("target entropy; 0 means -dim(action), the usual choice"),
+    };
+    // gamma, batch_size, buffer_size, actor.*, critic.*, train.*, target.*: shared with td3.
+    t.include(rl::actor_critic_keys());
+    return t;
+  }();
+  return table;
 }
 
 std::unique_ptr<PluginObject> create(const Settings& s) {
-  SacOptions o;
-  rl::read_actor_critic(s, o);
-  o.alpha_adam.lr = nn::LrSchedule::constant(s.real("alpha_lr"));
-  o.initial_alpha = s.real("initial_alpha");
-  o.auto_alpha = s.boolean("auto_alpha");
-  if (s.real("target_entropy") != 0) o.target_entropy = s.real("target_entropy");
-  return std::make_unique<SacLearner>(o);
+  return std::make_unique<SacLearner>(keys().read(s));
 }
 
 }  // namespace
@@ -41,7 +44,7 @@ const PluginDescriptor& describe() {
                                   "sac",
                                   "1.0.0",
                                   "tanh-Gaussian SAC, twin critics, automatic temperature",
-                                  keys(),
+                                  keys().specs(),
                                   create,
                                   {}};
   return d;

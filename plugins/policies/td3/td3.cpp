@@ -9,40 +9,35 @@ namespace mthrl::td3 {
 
 namespace {
 
-std::vector<KeySpec> keys() {
-  const Td3Options d;
-  std::vector<KeySpec> k = {
-      KeySpec::choice("mode", "td3", {"td3", "ddpg"})
-          .doc("ddpg: one critic, no target smoothing, actor every step"),
-      KeySpec::real("exploration_sigma", d.exploration_sigma)
-          .at_least(0)
-          .doc("Gaussian exploration std, fraction of the half-range"),
-      KeySpec::real("target_noise", d.target_noise)
-          .at_least(0)
-          .doc("target smoothing noise std, fraction of the half-range"),
-      KeySpec::real("target_noise_clip", d.target_noise_clip)
-          .at_least(0)
-          .doc("target smoothing noise clip, fraction of the half-range"),
-      KeySpec::integer("policy_delay", d.policy_delay)
-          .at_least(1)
-          .doc("critic updates per actor update (td3)"),
-  };
-  // gamma, batch_size, buffer_size, actor.*, critic.*, train.*, target.*: shared with sac.
-  // TD3 does not clip gradients by default.
-  const std::vector<KeySpec> shared = rl::actor_critic_keys(d);
-  k.insert(k.end(), shared.begin(), shared.end());
-  return k;
+const KeyTable<Td3Options>& keys() {
+  using O = Td3Options;
+  static const KeyTable<O> table = [] {
+    KeyTable<O> t = {
+        KeySpec::choice("mode", &O::ddpg, {{"td3", false}, {"ddpg", true}})
+            .doc("ddpg: one critic, no target smoothing, actor every step"),
+        KeySpec::real("exploration_sigma", &O::exploration_sigma)
+            .at_least(0)
+            .doc("Gaussian exploration std, fraction of the half-range"),
+        KeySpec::real("target_noise", &O::target_noise)
+            .at_least(0)
+            .doc("target smoothing noise std, fraction of the half-range"),
+        KeySpec::real("target_noise_clip", &O::target_noise_clip)
+            .at_least(0)
+            .doc("target smoothing noise clip, fraction of the half-range"),
+        KeySpec::integer("policy_delay", &O::policy_delay)
+            .at_least(1)
+            .doc("critic updates per actor update (td3)"),
+    };
+    // gamma, batch_size, buffer_size, actor.*, critic.*, train.*, target.*: shared with sac.
+    // TD3 does not clip gradients by default.
+    t.include(rl::actor_critic_keys());
+    return t;
+  }();
+  return table;
 }
 
 std::unique_ptr<PluginObject> create(const Settings& s) {
-  Td3Options o;
-  rl::read_actor_critic(s, o);
-  o.ddpg = s.string("mode") == "ddpg";
-  o.exploration_sigma = s.real("exploration_sigma");
-  o.target_noise = s.real("target_noise");
-  o.target_noise_clip = s.real("target_noise_clip");
-  o.policy_delay = static_cast<int>(s.integer("policy_delay"));
-  return std::make_unique<Td3Learner>(o);
+  return std::make_unique<Td3Learner>(keys().read(s));
 }
 
 }  // namespace
@@ -52,7 +47,7 @@ const PluginDescriptor& describe() {
                                   "td3",
                                   "1.0.0",
                                   "TD3 / DDPG continuous control with a pluggable bootstrap target",
-                                  keys(),
+                                  keys().specs(),
                                   create,
                                   {}};
   return d;

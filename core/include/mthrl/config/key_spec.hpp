@@ -12,10 +12,17 @@
 //   };
 //
 // Dotted names ("reward.collision") are nested YAML maps (reward: {collision: ...}).
+//
+// A plugin declares its keys bound to its options struct, with the member-pointer forms below
+// (key_table.hpp, which plugin.hpp includes): the destination of each key and its default (the
+// member of a default-constructed struct) then sit in the same table entry as its range and doc.
 
+#include <concepts>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -41,6 +48,17 @@ struct Bound {
   bool exclusive = false;
 };
 
+// "<prefix>.<name>", or `name` for an empty prefix.
+MTHRL_API std::string join_key(const std::string& prefix, const std::string& name);
+
+template <class T>
+class BoundKey;
+
+namespace key_detail {
+template <class M>
+concept Integer = std::integral<M> && !std::same_as<M, bool>;
+}  // namespace key_detail
+
 class MTHRL_API KeySpec {
  public:
   static KeySpec boolean(std::string name, bool default_value);
@@ -52,6 +70,33 @@ class MTHRL_API KeySpec {
                         std::vector<std::string> choices);
   static KeySpec real_list(std::string name, std::vector<double> default_value);
   static KeySpec int_list(std::string name, std::vector<std::int64_t> default_value);
+
+  // Bound forms (key_table.hpp): the key writes the member `member` of T, whose value in T{} is
+  // the default. integer and int_list take any integer type (int, std::int64_t, ...); choice maps
+  // each name to a value of the member (an enum, a bool), listed in the order shown to users.
+  template <class T>
+  static BoundKey<T> boolean(std::string name, bool T::*member);
+  template <class T, key_detail::Integer M>
+  static BoundKey<T> integer(std::string name, M T::*member);
+  template <class T>
+  static BoundKey<T> real(std::string name, double T::*member);
+  template <class T>
+  static BoundKey<T> string(std::string name, std::string T::*member);
+  template <class T, class M>
+  static BoundKey<T> choice(std::string name, M T::*member,
+                            std::vector<std::pair<std::string, M>> choices);
+  template <class T>
+  static BoundKey<T> real_list(std::string name, std::vector<double> T::*member);
+  template <class T, key_detail::Integer E>
+  static BoundKey<T> int_list(std::string name, std::vector<E> T::*member);
+  // For a key that is not one member (a sentinel for "unset", a [low, high] pair of fields):
+  // `get` gives its value in a T (the default comes from T{}), `set` writes a validated one.
+  template <class T>
+  static BoundKey<T> real(std::string name, std::function<double(const T&)> get,
+                          std::function<void(T&, double)> set);
+  template <class T>
+  static BoundKey<T> real_list(std::string name, std::function<std::vector<double>(const T&)> get,
+                               std::function<void(T&, std::vector<double>)> set);
 
   // Range constraints for numbers and numeric lists (each element). Inclusive unless "above" or
   // "below".
@@ -73,6 +118,12 @@ class MTHRL_API KeySpec {
   std::size_t required_length() const { return length_; }
   const std::string& documentation() const { return doc_; }
 
+  // This key named join_key(prefix, name()).
+  KeySpec prefixed(const std::string& prefix) const;
+  // This key with another default of its type; throws std::logic_error for a choice default that
+  // is not among the choices.
+  KeySpec with_default(Value default_value) const;
+
   // "[0, inf)", "(0, 30]", "one of {a, b}", or "" when unconstrained.
   std::string describe_range() const;
 
@@ -82,6 +133,7 @@ class MTHRL_API KeySpec {
 
  private:
   KeySpec(std::string name, KeyType type, Value default_value);
+  void require_default_among_choices() const;
 
   std::string name_;
   KeyType type_;

@@ -32,6 +32,8 @@ class MTHRL_API Settings {
   const std::string& string(const std::string& key) const;  // also for choice keys
   const std::vector<double>& reals(const std::string& key) const;
   const std::vector<std::int64_t>& integers(const std::string& key) const;
+  // The value of any type, as KeyTable::read takes it.
+  const Value& value(const std::string& key) const;
 
   // Where the key's value was written; the section's position when it took its default.
   SourceLocation where(const std::string& key) const;
@@ -47,8 +49,6 @@ class MTHRL_API Settings {
   const std::map<std::string, Value>& values() const { return values_; }
 
  private:
-  const Value& find(const std::string& key) const;
-
   struct Origin {
     SourceLocation where;
     bool user_set = false;

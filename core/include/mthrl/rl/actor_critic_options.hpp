@@ -1,21 +1,19 @@
 #pragma once
 // The options and config keys every off-policy actor-critic learner shares (td3, sac; see
 // off_policy_actor_critic.hpp). A learner's options struct derives from ActorCriticOptions and
-// adds its own fields; its descriptor declares actor_critic_keys() next to its own keys.
+// adds its own fields; its key table includes actor_critic_keys() after its own keys:
 //
-//   keys:  std::vector<KeySpec> k = {... its own ...};
-//          const std::vector<KeySpec> shared = rl::actor_critic_keys(Td3Options{});
-//          k.insert(k.end(), shared.begin(), shared.end());
-//   read:  Td3Options o;  rl::read_actor_critic(settings, o);  o.ddpg = ...;
+//   KeyTable<Td3Options> table = {... its own ...};
+//   table.include(rl::actor_critic_keys());
+//   Td3Options o = table.read(settings);
 //
 // Keys: those of replay_options.hpp (gamma, batch_size, buffer_size, train.*, target.*); actor.*
-// and critic.* (network_keys and adam_keys of net_keys.hpp: hidden, activation, lr, lr_final,
-// lr_decay_steps, grad_clip). Their defaults are those of the struct given.
+// and critic.* (network_keys and optimizer_keys of net_keys.hpp: hidden, activation, lr,
+// lr_final, lr_decay_steps, grad_clip). Their defaults are those of the derived struct.
 
 #include <vector>
 
-#include "mthrl/config/key_spec.hpp"
-#include "mthrl/config/settings.hpp"
+#include "mthrl/config/key_table.hpp"
 #include "mthrl/export.hpp"
 #include "mthrl/nn/adam.hpp"
 #include "mthrl/nn/mlp.hpp"
@@ -34,8 +32,6 @@ struct ActorCriticOptions {
   ReplayOptions replay;
 };
 
-MTHRL_API std::vector<KeySpec> actor_critic_keys(const ActorCriticOptions& defaults);
-// Sets every field of `options` from the keys above; leaves a derived struct's own fields alone.
-MTHRL_API void read_actor_critic(const Settings& settings, ActorCriticOptions& options);
+MTHRL_API const KeyTable<ActorCriticOptions>& actor_critic_keys();
 
 }  // namespace mthrl::rl

@@ -1,21 +1,19 @@
 #pragma once
 // The options and config keys every replay-based learner shares (dqn, pac, td3, sac): the
 // discount, the batch, the replay's size, when to train and how to sync the target networks.
-// A learner's options hold one ReplayOptions with its own defaults and declare replay_keys()
-// among its keys:
+// A learner's options hold one ReplayOptions with its own defaults and include replay_keys()
+// in their key table:
 //
 //   struct Options { rl::ReplayOptions replay = {.gamma = 0.95, .batch_size = 128}; ... };
-//   keys:  append(rl::replay_keys(Options{}.replay));
-//   read:  o.replay = rl::read_replay(settings);
+//   table.include(&Options::replay, rl::replay_keys());
 //
 // Keys: gamma, batch_size, buffer_size; train.* (train_cadence.hpp); target.* (target_sync.hpp).
-// Their defaults are those of the struct given.
+// Their defaults are those of Options{}.replay.
 
 #include <cstdint>
 #include <vector>
 
-#include "mthrl/config/key_spec.hpp"
-#include "mthrl/config/settings.hpp"
+#include "mthrl/config/key_table.hpp"
 #include "mthrl/export.hpp"
 #include "mthrl/rl/target_sync.hpp"
 #include "mthrl/rl/train_cadence.hpp"
@@ -40,7 +38,6 @@ inline const ReplayOptions kHighLevelReplay = {
     .train = {.start = 500, .every = 1, .gradient_steps = 1},
     .target = {.mode = TargetMode::kPolyak, .tau = 0.005, .period = 1000}};
 
-MTHRL_API std::vector<KeySpec> replay_keys(const ReplayOptions& defaults);
-MTHRL_API ReplayOptions read_replay(const Settings& settings);
+MTHRL_API const KeyTable<ReplayOptions>& replay_keys();
 
 }  // namespace mthrl::rl

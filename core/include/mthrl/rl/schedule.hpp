@@ -10,16 +10,15 @@
 //   exponential   v0 (v1 / v0)^(min(t, T) / T)      geometric: equal ratios per step; v0, v1 > 0
 // With T = 0 a decaying schedule is v1 from the start.
 //
-// Config (schedule_keys/read_schedule): "<prefix>.schedule" (constant|linear|exponential),
-// "<prefix>.initial", "<prefix>.final", "<prefix>.decay_steps".
+// Config: schedule_keys(), included under a prefix such as "epsilon": <prefix>.schedule
+// (constant|linear|exponential), <prefix>.initial, <prefix>.final, <prefix>.decay_steps.
 
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "mthrl/config/key_spec.hpp"
-#include "mthrl/config/settings.hpp"
+#include "mthrl/config/key_table.hpp"
 #include "mthrl/export.hpp"
 
 namespace mthrl::rl {
@@ -48,11 +47,9 @@ struct MTHRL_API Schedule {
 // "constant", "linear", "exponential".
 MTHRL_API std::string_view to_string(ScheduleKind kind);
 
-// The four keys of a schedule, with these defaults; `what` documents the scheduled value
-// ("epsilon of epsilon-greedy"), `lo`/`hi` bound initial and final.
-MTHRL_API std::vector<KeySpec> schedule_keys(const std::string& prefix, const Schedule& defaults,
-                                             const std::string& what, double lo, double hi);
-// Reads them back; throws ConfigError at "<prefix>.initial" when is_valid fails.
-MTHRL_API Schedule read_schedule(const Settings& settings, const std::string& prefix);
+// The four keys of a schedule; `what` documents the scheduled value ("epsilon of
+// epsilon-greedy"), `lo`/`hi` bound initial and final. Reading fails at "initial" when
+// is_valid does.
+MTHRL_API KeyTable<Schedule> schedule_keys(const std::string& what, double lo, double hi);
 
 }  // namespace mthrl::rl

@@ -1,20 +1,19 @@
 #pragma once
 // When and how a target network follows its online network.
 //
-//   rl::TargetSync sync = rl::read_target_sync(settings);   // or {.mode = kPolyak, .tau = 0.005}
+//   rl::TargetSync sync = options.replay.target;   // or {.mode = kPolyak, .tau = 0.005}
 //   ... after gradient update number u (1, 2, ...):
 //   sync.after_update(u, q_target.parameters(), q.parameters());
 //
 //   kPolyak  every update: target = (1 - tau) target + tau online
 //   kHard    every `period` updates: target = online
 //
-// Keys (target_sync_keys): "target.update" (polyak|hard), "target.tau", "target.period".
+// Keys (target_sync_keys, included as "target" by replay_keys): update (polyak|hard), tau, period.
 
 #include <cstdint>
 #include <vector>
 
-#include "mthrl/config/key_spec.hpp"
-#include "mthrl/config/settings.hpp"
+#include "mthrl/config/key_table.hpp"
 #include "mthrl/export.hpp"
 #include "mthrl/nn/parameter.hpp"
 
@@ -32,7 +31,6 @@ struct MTHRL_API TargetSync {
                     const nn::ParameterList<float>& online) const;
 };
 
-MTHRL_API std::vector<KeySpec> target_sync_keys(const TargetSync& defaults);
-MTHRL_API TargetSync read_target_sync(const Settings& settings);
+MTHRL_API const KeyTable<TargetSync>& target_sync_keys();
 
 }  // namespace mthrl::rl

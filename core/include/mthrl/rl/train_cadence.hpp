@@ -1,18 +1,16 @@
 #pragma once
 // How many gradient steps an off-policy learner takes after each observed transition.
 //
-//   rl::TrainCadence cadence = rl::read_train_cadence(settings);
-//   int n = cadence.due(observed, buffer.size());   // in update(), after observe()
+//   int n = options.replay.train.due(observed, buffer.size(), batch);  // in update()
 //
 // Training starts once the buffer holds `start` transitions (and at least one batch), then takes
 // `gradient_steps` steps every `every` observed transitions.
-// Keys (train_cadence_keys): "train.start", "train.every", "train.gradient_steps".
+// Keys (train_cadence_keys, included as "train" by replay_keys): start, every, gradient_steps.
 
 #include <cstdint>
 #include <vector>
 
-#include "mthrl/config/key_spec.hpp"
-#include "mthrl/config/settings.hpp"
+#include "mthrl/config/key_table.hpp"
 #include "mthrl/export.hpp"
 
 namespace mthrl::rl {
@@ -27,7 +25,6 @@ struct MTHRL_API TrainCadence {
   int due(std::int64_t observed, std::int64_t stored, std::int64_t batch_size) const;
 };
 
-MTHRL_API std::vector<KeySpec> train_cadence_keys(const TrainCadence& defaults);
-MTHRL_API TrainCadence read_train_cadence(const Settings& settings);
+MTHRL_API const KeyTable<TrainCadence>& train_cadence_keys();
 
 }  // namespace mthrl::rl
