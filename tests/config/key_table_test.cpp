@@ -10,8 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mthrl/config/schema.hpp"
-#include "mthrl/plugin.hpp"
+#include "support/read_keys.hpp"
 
 namespace mthrl {
 namespace {
@@ -84,17 +83,7 @@ KeyTable<Options> option_keys() {
   return t;
 }
 
-PluginDescriptor descriptor() {
-  PluginDescriptor d;
-  d.kind = PluginKind::kPolicy;
-  d.name = "key_table_test";
-  d.keys = option_keys().specs();
-  return d;
-}
-
-Options read(const std::string& yaml) {
-  return option_keys().read(make_settings(descriptor(), yaml));
-}
+Options read(const std::string& yaml) { return testing::read_keys(option_keys(), yaml); }
 
 const KeySpec& spec(const std::vector<KeySpec>& specs, const std::string& name) {
   for (const KeySpec& s : specs) {
@@ -201,8 +190,7 @@ TEST(KeyTable, AnIntegerThatDoesNotFitItsFieldIsAConfigError) {
 
 TEST(KeyTable, ARuleOfANestedTableFailsAtItsPrefixedKey) {
   try {
-    option_keys().read(
-        make_settings(descriptor(), "middle: {inner: {weight: 200}}", "high", "f.yaml"));
+    testing::read_keys(option_keys(), "middle: {inner: {weight: 200}}", "high", "f.yaml");
     FAIL() << "the rule did not run";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key_path(), "high.middle.inner.weight");
@@ -227,9 +215,7 @@ TEST(KeyTable, ADerivedStructTakesTheTableOfItsBase) {
   ASSERT_EQ(specs.size(), 2u);
   EXPECT_EQ(specs[1].name(), "gamma");
   EXPECT_EQ(specs[1].default_value(), Value(0.5));
-  PluginDescriptor d = descriptor();
-  d.keys = specs;
-  const Derived o = table.read(make_settings(d, "gamma: 0.75\nextra: 4"));
+  const Derived o = testing::read_keys(table, "gamma: 0.75\nextra: 4");
   EXPECT_EQ(o.gamma, 0.75);
   EXPECT_EQ(o.extra, 4);
 }

@@ -2,9 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "mthrl/config/error.hpp"
-#include "mthrl/config/schema.hpp"
-#include "mthrl/plugin.hpp"
+#include "support/read_keys.hpp"
 
 namespace mthrl::rl {
 namespace {
@@ -45,31 +46,21 @@ KeyTable<Explorer> explorer_keys() {
   return table;
 }
 
-PluginDescriptor descriptor() {
-  PluginDescriptor d;
-  d.kind = PluginKind::kPolicy;
-  d.name = "schedule_test";
-  d.keys = explorer_keys().specs();
-  return d;
-}
-
-Schedule read_epsilon(const PluginDescriptor& d, const std::string& yaml) {
-  return explorer_keys().read(make_settings(d, yaml)).epsilon;
+Schedule read_epsilon(const std::string& yaml) {
+  return testing::read_keys(explorer_keys(), yaml).epsilon;
 }
 
 TEST(RlSchedule, KeysRoundTripThroughSettings) {
-  const PluginDescriptor d = descriptor();
-  const Schedule defaults = read_epsilon(d, "{}");
+  const Schedule defaults = read_epsilon("{}");
   EXPECT_EQ(defaults.kind, ScheduleKind::kLinear);
   EXPECT_EQ(defaults.initial, 0.5);
   EXPECT_EQ(defaults.final, 0.01);
   EXPECT_EQ(defaults.decay_steps, 1000);
-  const Schedule set =
-      read_epsilon(d, "epsilon: {schedule: exponential, initial: 0.4, final: 0.1}");
+  const Schedule set = read_epsilon("epsilon: {schedule: exponential, initial: 0.4, final: 0.1}");
   EXPECT_EQ(set.kind, ScheduleKind::kExponential);
   EXPECT_EQ(set.initial, 0.4);
   try {
-    read_epsilon(d, "epsilon: {schedule: exponential, final: 0}");
+    read_epsilon("epsilon: {schedule: exponential, final: 0}");
     FAIL() << "an exponential schedule to 0 was accepted";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key_path(), "test.epsilon.initial");
