@@ -26,8 +26,8 @@ struct VehicleState {
   int lane = -1;  // closest lane
   bool crashed = false;
 
-  double vx() const;  // speed * cos(heading)
-  double vy() const;  // speed * sin(heading)
+  MTHRL_API double vx() const;  // speed * cos(heading)
+  MTHRL_API double vy() const;  // speed * sin(heading)
 };
 
 struct Frenet {
