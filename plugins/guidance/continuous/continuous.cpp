@@ -11,13 +11,7 @@ namespace mthrl::continuous {
 namespace {
 
 const KeyTable<Options>& keys() {
-  static const KeyTable<Options> table = [] {
-    KeyTable<Options> t;
-    t.include("path", &Options::sampling, guidance::sampling_keys());
-    t.include("encoding", &Options::encoding, guidance::encoding_keys());
-    t.include("bounds", &Options::bounds, guidance::distance_bound_keys());
-    return t;
-  }();
+  static const KeyTable<Options> table = guidance::bounded_path_keys<Options>();
   return table;
 }
 

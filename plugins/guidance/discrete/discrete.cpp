@@ -27,8 +27,7 @@ const KeyTable<Options>& keys() {
             .above(0)
             .doc("shortest path to the target-lane centre [m]"),
     };
-    t.include("path", &Options::sampling, guidance::sampling_keys());
-    t.include("encoding", &Options::encoding, guidance::encoding_keys());
+    t.include(guidance::path_keys<Options>());
     t.check("target_speeds", [](const Options& o) {
       const bool ascending = std::is_sorted(o.target_speeds.begin(), o.target_speeds.end());
       return ascending ? std::string() : std::string("must be ascending");

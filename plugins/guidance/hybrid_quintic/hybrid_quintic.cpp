@@ -34,9 +34,7 @@ const KeyTable<Options>& keys() {
                       .doc("return the closed-form start without Ceres when no soft residual is "
                            "active"),
               });
-    t.include("path", &Options::sampling, guidance::sampling_keys());
-    t.include("encoding", &Options::encoding, guidance::encoding_keys());
-    t.include("bounds", &Options::bounds, guidance::distance_bound_keys());
+    t.include(guidance::bounded_path_keys<Options>());
     return t;
   }();
   return table;

@@ -1,10 +1,10 @@
 #pragma once
 // Key tables shared by the guidance plugins, declared once so that every plugin spells and
-// documents them the same way. A plugin includes them under their prefixes:
+// documents them the same way. A plugin whose Options have the members `sampling` and
+// `encoding` (and `bounds`) takes them all in one call:
 //
-//   table.include("path", &Options::sampling, guidance::sampling_keys());
-//   table.include("encoding", &Options::encoding, guidance::encoding_keys());
-//   table.include("bounds", &Options::bounds, guidance::distance_bound_keys());
+//   table.include(guidance::path_keys<Options>());          // path.*, encoding.*
+//   table.include(guidance::bounded_path_keys<Options>());  // path.*, encoding.*, bounds.*
 //
 //   path.points (21), path.period (0.2 s), path.min_speed (5 m/s)        -> SamplingOptions
 //   encoding.x_scale (100 m), encoding.y_scale (8 m),
@@ -23,5 +23,20 @@ namespace mthrl::guidance {
 MTHRL_API const KeyTable<SamplingOptions>& sampling_keys();
 MTHRL_API const KeyTable<EncodingOptions>& encoding_keys();
 MTHRL_API const KeyTable<DistanceBoundsOptions>& distance_bound_keys();
+
+template <class Options>
+KeyTable<Options> path_keys() {
+  KeyTable<Options> table;
+  table.include("path", &Options::sampling, sampling_keys());
+  table.include("encoding", &Options::encoding, encoding_keys());
+  return table;
+}
+
+template <class Options>
+KeyTable<Options> bounded_path_keys() {
+  KeyTable<Options> table = path_keys<Options>();
+  table.include("bounds", &Options::bounds, distance_bound_keys());
+  return table;
+}
 
 }  // namespace mthrl::guidance
