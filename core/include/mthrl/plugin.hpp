@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 #include <boost/dll/alias.hpp>
+#include <concepts>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -70,6 +71,17 @@ struct PluginDescriptor {
   PluginFactory create{};  // receives validated settings; throws ConfigError for semantic errors
   std::vector<PluginCommand> commands{};
 };
+
+// The factory of a plugin whose object is made from its options alone:
+// std::make_unique<Object>(keys.read(settings)). `keys` must outlive the factory, as the
+// function-local static table of a plugin's keys() does.
+template <class Object, class Options>
+requires std::derived_from<Object, PluginObject> && std::constructible_from<Object, Options>
+    PluginFactory make_factory(const KeyTable<Options>& keys) {
+  return [&keys](const Settings& settings) -> std::unique_ptr<PluginObject> {
+    return std::make_unique<Object>(keys.read(settings));
+  };
+}
 
 // The size and alignment of one type as the plugin's compiler saw it.
 struct TypeLayout {

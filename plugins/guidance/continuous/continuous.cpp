@@ -15,10 +15,6 @@ const KeyTable<Options>& keys() {
   return table;
 }
 
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<ContinuousGuidance>(keys().read(s));
-}
-
 }  // namespace
 
 const PluginDescriptor& describe() {
@@ -27,7 +23,7 @@ const PluginDescriptor& describe() {
                                   "1.0.0",
                                   "continuous target-point guidance: closed-form quintic path",
                                   keys().specs(),
-                                  create,
+                                  make_factory<ContinuousGuidance>(keys()),
                                   {}};
   return d;
 }

@@ -37,10 +37,6 @@ const KeyTable<Options>& keys() {
   return table;
 }
 
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<DiscreteGuidance>(keys().read(s));
-}
-
 }  // namespace
 
 const PluginDescriptor& describe() {
@@ -49,7 +45,7 @@ const PluginDescriptor& describe() {
                                   "1.0.0",
                                   "discrete lane/speed behaviours: fixed lane-change paths",
                                   keys().specs(),
-                                  create,
+                                  make_factory<DiscreteGuidance>(keys()),
                                   {}};
   return d;
 }

@@ -31,10 +31,6 @@ const KeyTable<Options>& keys() {
   return table;
 }
 
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<DqnPolicy>(keys().read(s));
-}
-
 }  // namespace
 
 const PluginDescriptor& describe() {
@@ -43,7 +39,7 @@ const PluginDescriptor& describe() {
                                   "1.0.0",
                                   "Double DQN with optional dueling head over discrete options",
                                   keys().specs(),
-                                  create,
+                                  make_factory<DqnPolicy>(keys()),
                                   {}};
   return d;
 }

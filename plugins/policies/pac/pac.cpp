@@ -37,10 +37,6 @@ const KeyTable<Options>& keys() {
   return table;
 }
 
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<PacPolicy>(keys().read(s));
-}
-
 }  // namespace
 
 const PluginDescriptor& describe() {
@@ -49,7 +45,7 @@ const PluginDescriptor& describe() {
                                   "1.0.0",
                                   "parameterized actor-critic (MP-DQN / P-DQN) for hybrid actions",
                                   keys().specs(),
-                                  create,
+                                  make_factory<PacPolicy>(keys()),
                                   {}};
   return d;
 }

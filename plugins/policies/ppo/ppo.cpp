@@ -39,16 +39,16 @@ const KeyTable<PpoOptions>& keys() {
   return table;
 }
 
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<PpoLearner>(keys().read(s));
-}
-
 }  // namespace
 
 const PluginDescriptor& describe() {
-  static const PluginDescriptor d{
-      PluginKind::kPolicy, "ppo",  "1.0.0", "Gaussian PPO with GAE, clipped surrogate, tanh mean",
-      keys().specs(),      create, {}};
+  static const PluginDescriptor d{PluginKind::kPolicy,
+                                  "ppo",
+                                  "1.0.0",
+                                  "Gaussian PPO with GAE, clipped surrogate, tanh mean",
+                                  keys().specs(),
+                                  make_factory<PpoLearner>(keys()),
+                                  {}};
   return d;
 }
 

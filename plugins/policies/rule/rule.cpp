@@ -66,16 +66,16 @@ const KeyTable<ControllerOptions>& keys() {
   return table;
 }
 
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<RulePolicy>(keys().read(s));
-}
-
 }  // namespace
 
 const PluginDescriptor& describe() {
-  static const PluginDescriptor d{
-      PluginKind::kPolicy, "rule", "1.0.0", "rule-based control: highway-env PID or IDM + Stanley",
-      keys().specs(),      create, {}};
+  static const PluginDescriptor d{PluginKind::kPolicy,
+                                  "rule",
+                                  "1.0.0",
+                                  "rule-based control: highway-env PID or IDM + Stanley",
+                                  keys().specs(),
+                                  make_factory<RulePolicy>(keys()),
+                                  {}};
   return d;
 }
 

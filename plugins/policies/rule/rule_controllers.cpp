@@ -2,8 +2,8 @@
 
 #include <array>
 
-#include "mthrl/guidance/ego_frame.hpp"
 #include "mthrl/driving/scene_controllers.hpp"
+#include "mthrl/guidance/ego_frame.hpp"
 
 namespace mthrl::rule {
 

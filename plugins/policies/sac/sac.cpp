@@ -33,10 +33,6 @@ const KeyTable<SacOptions>& keys() {
   return table;
 }
 
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<SacLearner>(keys().read(s));
-}
-
 }  // namespace
 
 const PluginDescriptor& describe() {
@@ -45,7 +41,7 @@ const PluginDescriptor& describe() {
                                   "1.0.0",
                                   "tanh-Gaussian SAC, twin critics, automatic temperature",
                                   keys().specs(),
-                                  create,
+                                  make_factory<SacLearner>(keys()),
                                   {}};
   return d;
 }

@@ -36,10 +36,6 @@ const KeyTable<Td3Options>& keys() {
   return table;
 }
 
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<Td3Learner>(keys().read(s));
-}
-
 }  // namespace
 
 const PluginDescriptor& describe() {
@@ -48,7 +44,7 @@ const PluginDescriptor& describe() {
                                   "1.0.0",
                                   "TD3 / DDPG continuous control with a pluggable bootstrap target",
                                   keys().specs(),
-                                  create,
+                                  make_factory<Td3Learner>(keys()),
                                   {}};
   return d;
 }
