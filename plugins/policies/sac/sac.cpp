@@ -12,24 +12,24 @@ namespace {
 
 const KeyTable<SacOptions>& keys() {
   using O = SacOptions;
-  static const KeyTable<O> table = [] {
-    KeyTable<O> t = {
-        KeySpec::real<O>(
-            "alpha_lr", [](const O& o) { return o.alpha_adam.lr.initial; },
-            [](O& o, double lr) { o.alpha_adam.lr = nn::LrSchedule::constant(lr); })
-            .above(0)
-            .doc("temperature Adam learning rate"),
-        KeySpec::real("initial_alpha", &O::initial_alpha).above(0).doc("starting temperature"),
-        KeySpec::boolean("auto_alpha", &O::auto_alpha).doc("tune alpha towards the target entropy"),
-        KeySpec::real<O>(
-            "target_entropy", [](const O& o) { return o.target_entropy.value_or(0); },
-            [](O& o, double h) { o.target_entropy = h != 0 ? std::optional(h) : std::nullopt; })
-            .doc("target entropy; 0 means -dim(action), the usual choice"),
-    };
-    // gamma, batch_size, buffer_size, actor.*, critic.*, train.*, target.*: shared with td3.
-    t.include(rl::actor_critic_keys());
-    return t;
-  }();
+  // Its own keys, then gamma, batch_size, buffer_size, actor.*, critic.*, train.*, target.*: shared
+  // with td3.
+  static const KeyTable<O> table =
+      KeyTable<O>{
+          KeySpec::real<O>(
+              "alpha_lr", [](const O& o) { return o.alpha_adam.lr.initial; },
+              [](O& o, double lr) { o.alpha_adam.lr = nn::LrSchedule::constant(lr); })
+              .above(0)
+              .doc("temperature Adam learning rate"),
+          KeySpec::real("initial_alpha", &O::initial_alpha).above(0).doc("starting temperature"),
+          KeySpec::boolean("auto_alpha", &O::auto_alpha)
+              .doc("tune alpha towards the target entropy"),
+          KeySpec::real<O>(
+              "target_entropy", [](const O& o) { return o.target_entropy.value_or(0); },
+              [](O& o, double h) { o.target_entropy = h != 0 ? std::optional(h) : std::nullopt; })
+              .doc("target entropy; 0 means -dim(action), the usual choice"),
+      }
+          .include(rl::actor_critic_keys());
   return table;
 }
 
