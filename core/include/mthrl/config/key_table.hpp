@@ -17,6 +17,9 @@
 //
 //   descriptor.keys:  bvp_keys().specs()        (the declarations the host validates and prints)
 //   factory:          BvpOptions o = bvp_keys().read(settings);   then any semantic checks
+//                     (or make_factory<Object>(bvp_keys()) of plugin.hpp when there are none)
+//
+// read() writes the keys in table order, so a computed key may use a field an earlier key set.
 //
 // Tables compose: a table over a member struct joins the outer table under a prefix, keeping its
 // own checks, and a derived struct takes the table of its base:
