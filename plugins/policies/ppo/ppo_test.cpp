@@ -94,10 +94,10 @@ TEST(PolicyPpo, UpdatesOnlyWhenTheRolloutIsFull) {
   o.minibatches = 4;
   auto p = make(o);
   testing::DoubleIntegrator env(1);
-  rl::run_training(*p, env, 99);
+  testing::run_training(*p, env, 99);
   EXPECT_EQ(p->update().updates, 0);
   EXPECT_EQ(p->rollout().size(), 99);
-  rl::run_training(*p, env, 1);  // its update() trains and empties the rollout
+  testing::run_training(*p, env, 1);  // its update() trains and empties the rollout
   EXPECT_EQ(p->rollout().size(), 0);
 }
 

@@ -72,7 +72,7 @@ TEST(PolicySac, ActorUpdateRaisesTheSoftValueAndLeavesTheCriticsUntouched) {
   o.auto_alpha = false;
   auto p = make(o);
   testing::DoubleIntegrator env(1);
-  rl::run_training(*p, env, 700);
+  testing::run_training(*p, env, 700);
   const rl::TaggedBatch batch = p->sample_batch();
   const std::string critics_before = testing::critic_bytes(p->critics());
   // The loss returned is the one before the step; the next call's is after it (another eps
@@ -87,7 +87,7 @@ TEST(PolicySac, ActorUpdateRaisesTheSoftValueAndLeavesTheCriticsUntouched) {
 TEST(PolicySac, AutomaticTemperatureFallsWhenTheEntropyIsHigh) {
   auto p = make(small());
   testing::DoubleIntegrator env(1);
-  rl::run_training(*p, env, 600);
+  testing::run_training(*p, env, 600);
   const double a0 = p->alpha();
   const rl::TaggedBatch batch = p->sample_batch();
   p->train_actor_and_alpha(batch);
