@@ -10,15 +10,9 @@ namespace mthrl::continuous {
 
 namespace {
 
-std::vector<KeySpec> keys() {
-  std::vector<KeySpec> k = guidance::path_keys();
-  guidance::append_keys(k, guidance::distance_bound_keys());
-  return k;
-}
-
-std::unique_ptr<PluginObject> create(const Settings& s) {
-  return std::make_unique<ContinuousGuidance>(Options{
-      guidance::read_sampling(s), guidance::read_encoding(s), guidance::read_distance_bounds(s)});
+const KeyTable<Options>& keys() {
+  static const KeyTable<Options> table = guidance::bounded_path_keys<Options>();
+  return table;
 }
 
 }  // namespace
@@ -28,8 +22,8 @@ const PluginDescriptor& describe() {
                                   "continuous",
                                   "1.0.0",
                                   "continuous target-point guidance: closed-form quintic path",
-                                  keys(),
-                                  create,
+                                  keys().specs(),
+                                  make_factory<ContinuousGuidance>(keys()),
                                   {}};
   return d;
 }
