@@ -47,7 +47,8 @@ struct RunnerOptions {
   LowBootstrap low_bootstrap = LowBootstrap::kHighTargetGuidance;
 };
 
-// The declared keys of the runner section, defaults from RunnerOptions{}.
+// The declared keys of the runner section (one table binds each to its field; the defaults are
+// those of RunnerOptions{}).
 MTHRL_API std::vector<KeySpec> runner_keys();
 // The options from a validated runner section.
 MTHRL_API RunnerOptions read_runner_options(const Settings& settings);
