@@ -35,6 +35,13 @@ const KeyTable<Options>& keys() {
                            "active"),
               });
     t.include(guidance::bounded_path_keys<Options>());
+    t.include(KeyTable<Options>{
+        KeySpec::boolean("acceleration_parameter", &Options::acceleration_parameter)
+            .doc("RL-PTA: each option also carries an acceleration the low level executes"),
+        KeySpec::real("max_acceleration", &Options::max_acceleration)
+            .above(0)
+            .doc("bound of that acceleration [m/s^2]"),
+    });
     return t;
   }();
   return table;

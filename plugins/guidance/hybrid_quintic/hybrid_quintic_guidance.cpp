@@ -44,13 +44,18 @@ void HybridQuinticGuidance::action_space_into(const DrivingScene& scene,
     option.name = guidance::lane_option_name(o);
     option.params.low.assign(1, d.low);
     option.params.high.assign(1, d.high);
+    if (options_.acceleration_parameter) {
+      option.params.low.push_back(-options_.max_acceleration);
+      option.params.high.push_back(options_.max_acceleration);
+    }
   }
 }
 
 void HybridQuinticGuidance::build_into(const HighAction& action, const DrivingScene& scene,
                                        MotionGuidance& out) const {
   // Only the chosen option's bounds are needed: action_space() would compute all three.
-  guidance::check_action_shape(action, guidance::kLaneOptionCount, 1);
+  guidance::check_action_shape(action, guidance::kLaneOptionCount,
+                               options_.acceleration_parameter ? 2 : 1);
   const VehicleState& ego = scene.ego();
   const FrenetOrigin origin = guidance::ego_origin(scene, ego.lane);
   const OptionTarget target = option_target(scene, origin, action.option, options_.bounds);
@@ -63,6 +68,10 @@ void HybridQuinticGuidance::build_into(const HighAction& action, const DrivingSc
   guidance::fill_path_guidance(bvp.path, origin, target.lane, ego.speed, options_.sampling, out);
   out.action.option = guidance::lane_option(ego.lane, target.lane);
   out.action.params.assign(1, bvp.path.length);
+  if (options_.acceleration_parameter) {
+    out.action.params.push_back(guidance::clamp_parameter(action, 1, -options_.max_acceleration,
+                                                          options_.max_acceleration));
+  }
   out.observed = out.action;
 }
 
@@ -70,6 +79,8 @@ void HybridQuinticGuidance::inverse_into(const MotionGuidance& guidance, const D
                                          HighAction& out) const {
   out.option = guidance::lane_option(scene.ego().lane, guidance.target_lane);
   out.params.assign(1, std::max(0.0, guidance.target.x));
+  // The acceleration is a command, not a property of the path: it stays what was asked.
+  if (options_.acceleration_parameter) out.params.push_back(guidance.action.params.at(1));
 }
 
 }  // namespace mthrl::hybrid_quintic

@@ -17,8 +17,11 @@ const KeyTable<ControllerOptions>& keys() {
   static const KeyTable<O> table = [] {
     KeyTable<O> t = {
         KeySpec::choice("controller", &O::controller,
-                        {{"pid", Controller::kPid}, {"idm_stanley", Controller::kIdmStanley}})
-            .doc("pid: highway-env's lane follower + speed control; idm_stanley: the safety prior"),
+                        {{"pid", Controller::kPid},
+                         {"idm_stanley", Controller::kIdmStanley},
+                         {"stanley_acceleration", Controller::kStanleyAcceleration}})
+            .doc("pid: highway-env's lane follower + speed control; idm_stanley: the safety "
+                 "prior; stanley_acceleration: Stanley + the guidance's acceleration (RL-PTA)"),
         KeySpec::real("target_speed", &O::target_speed)
             .at_least(0)
             .doc("pid without guidance: speed to hold; idm_stanley: IDM desired speed [m/s]"),

@@ -1,6 +1,7 @@
 #include "rule_controllers.hpp"
 
 #include <array>
+#include <stdexcept>
 
 #include "mthrl/driving/scene_controllers.hpp"
 #include "mthrl/guidance/ego_frame.hpp"
@@ -29,6 +30,30 @@ ControlCommand idm_stanley_command(const DrivingScene& scene, const MotionGuidan
   const double heading = guidance::ego_heading_in_lane(scene, lane);
   return {driving::stanley(centre, heading, scene.ego().speed, options.stanley).steering,
           acceleration};
+}
+
+ControlCommand stanley_acceleration_command(const DrivingScene& scene,
+                                            const MotionGuidance* guidance,
+                                            const ControllerOptions& options) {
+  if (guidance == nullptr || guidance->action.params.size() < 2) {
+    throw std::logic_error(
+        "rule: stanley_acceleration executes the acceleration of the guidance's action; it "
+        "needs hybrid_quintic with acceleration_parameter: true");
+  }
+  return {driving::stanley(*guidance, scene, options.stanley).steering, guidance->action.params[1]};
+}
+
+ControlCommand controller_command(const DrivingScene& scene, const MotionGuidance* guidance,
+                                  const ControllerOptions& options) {
+  switch (options.controller) {
+    case Controller::kPid:
+      return pid_command(scene, guidance, options);
+    case Controller::kIdmStanley:
+      return idm_stanley_command(scene, guidance, options);
+    case Controller::kStanleyAcceleration:
+      return stanley_acceleration_command(scene, guidance, options);
+  }
+  throw std::logic_error("rule: unknown controller");
 }
 
 }  // namespace mthrl::rule

@@ -9,8 +9,13 @@
 //                 tracking of the guidance's path points, IDM acceleration behind the leader
 //                 in the ego's lane towards a desired speed v* (the paper's 18 m/s).
 //
-// Without a guidance (a flat method), both keep the ego's current lane: pid at the configured
-// target speed, idm_stanley with Stanley tracking that lane's centreline.
+//   stanley_acceleration:  RL-PTA's low level. Stanley tracking of the guidance's path points,
+//                 and the acceleration that the high level chose with them
+//                 (guidance.action.params[1]: hybrid_quintic with acceleration_parameter).
+//
+// Without a guidance (a flat method), pid and idm_stanley keep the ego's current lane: pid at the
+// configured target speed, idm_stanley with Stanley tracking that lane's centreline;
+// stanley_acceleration needs one.
 
 #include "mthrl/driving/idm.hpp"
 #include "mthrl/driving/lane_follower.hpp"
@@ -20,7 +25,7 @@
 
 namespace mthrl::rule {
 
-enum class Controller { kPid, kIdmStanley };
+enum class Controller { kPid, kIdmStanley, kStanleyAcceleration };
 
 struct ControllerOptions {
   Controller controller = Controller::kPid;
@@ -42,5 +47,12 @@ ControlCommand pid_command(const DrivingScene& scene, const MotionGuidance* guid
                            const ControllerOptions& options);
 ControlCommand idm_stanley_command(const DrivingScene& scene, const MotionGuidance* guidance,
                                    const ControllerOptions& options);
+// Throws std::logic_error without a guidance, or one whose action has no acceleration.
+ControlCommand stanley_acceleration_command(const DrivingScene& scene,
+                                            const MotionGuidance* guidance,
+                                            const ControllerOptions& options);
+// The command of options.controller.
+ControlCommand controller_command(const DrivingScene& scene, const MotionGuidance* guidance,
+                                  const ControllerOptions& options);
 
 }  // namespace mthrl::rule

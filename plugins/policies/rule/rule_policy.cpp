@@ -24,9 +24,7 @@ void RulePolicy::bind_scene(const DrivingScene* scene, const MotionGuidance* gui
 void RulePolicy::act(std::span<const float> /*observation*/, ActMode /*mode*/, PolicyOutput& out) {
   if (bounds_.size() != 2) throw std::logic_error("rule: act() before setup()");
   if (scene_ == nullptr) throw std::logic_error("rule: act() before bind_scene()");
-  const ControlCommand c = options_.controller == Controller::kPid
-                               ? pid_command(*scene_, guidance_, options_)
-                               : idm_stanley_command(*scene_, guidance_, options_);
+  const ControlCommand c = controller_command(*scene_, guidance_, options_);
   std::span<double> action = out.continuous_only(2);
   action[0] = driving::clip(c.steering, bounds_.low[0], bounds_.high[0]);
   action[1] = driving::clip(c.acceleration, bounds_.low[1], bounds_.high[1]);
