@@ -79,8 +79,8 @@ TEST_P(EveryMethod, TrainsBrieflyAndItsModelEvaluates) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, EveryMethod,
-                         ::testing::Values("ppo", "gen_h_rl", "class_hrl", "mhrl_i", "skill_critic",
-                                           "mthrl_h"));
+                         ::testing::Values("ppo", "gen_h_rl", "class_hrl", "rl_pta", "mhrl_i",
+                                           "skill_critic", "mthrl_h"));
 
 TEST(Eval, ARuleConfigEvaluatesWithoutTraining) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
