@@ -7,7 +7,8 @@ const KeyTable<ReplayOptions>& replay_keys() {
     KeyTable<ReplayOptions> t = {
         KeySpec::real("gamma", &ReplayOptions::gamma)
             .in_range(0, 1)
-            .doc("discount per low-level step"),
+            .doc("discount per unit of Transition::steps (a low-level step, or a high-level "
+                 "decision)"),
         KeySpec::integer("batch_size", &ReplayOptions::batch_size)
             .in_range(1, 1 << 16)
             .doc("transitions per gradient step"),

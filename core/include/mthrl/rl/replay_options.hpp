@@ -21,7 +21,7 @@
 namespace mthrl::rl {
 
 struct ReplayOptions {
-  double gamma = 0.99;                 // discount per low-level step
+  double gamma = 0.99;                 // discount per unit of Transition::steps
   int batch_size = 256;                // transitions per gradient step
   std::int64_t buffer_size = 100'000;  // replay capacity in transitions, preallocated
   TrainCadence train = {.start = 1000, .every = 1, .gradient_steps = 1};
