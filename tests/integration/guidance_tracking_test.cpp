@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "mthrl/driving/bicycle.hpp"
+#include "mthrl/driving/scene_controllers.hpp"
+#include "mthrl/driving/stanley.hpp"
 #include "mthrl/guidance/ego_frame.hpp"
 #include "mthrl/guidance/fast_atan.hpp"
 #include "mthrl/guidance/incremental_update.hpp"
 #include "mthrl/guidance/path_guidance.hpp"
-#include "mthrl/driving/scene_controllers.hpp"
-#include "mthrl/driving/stanley.hpp"
 #include "mthrl/testing/straight_road_scene.hpp"
 
 namespace mthrl::guidance {

@@ -112,7 +112,9 @@ TEST(Registry, HashesTheSdkHeaders) {
 
 // create<T> accepts only the four plugin interfaces.
 template <class T>
-concept Creatable = requires(const Registry& r, const Settings& s) { r.create<T>("x", s); };
+concept Creatable = requires(const Registry& r, const Settings& s) {
+  r.create<T>("x", s);
+};
 static_assert(Creatable<Env> && Creatable<Policy> && Creatable<Guidance> && Creatable<Safety>);
 static_assert(!Creatable<PluginObject> && !Creatable<int>);
 

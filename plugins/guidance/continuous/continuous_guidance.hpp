@@ -3,9 +3,9 @@
 // parameters are the target point (x_g, y_g) in the ego's Frenet frame; the path to it is the
 // closed-form quintic arriving parallel to the lane.
 
-#include "mthrl/plugin.hpp"
 #include "mthrl/guidance/distance_bounds.hpp"
 #include "mthrl/guidance/path_guidance_base.hpp"
+#include "mthrl/plugin.hpp"
 
 namespace mthrl::continuous {
 

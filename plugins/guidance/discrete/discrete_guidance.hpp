@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "mthrl/plugin.hpp"
 #include "mthrl/guidance/path_guidance_base.hpp"
+#include "mthrl/plugin.hpp"
 
 namespace mthrl::discrete {
 
