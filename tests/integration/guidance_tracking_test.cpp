@@ -20,6 +20,8 @@
 namespace mthrl::guidance {
 namespace {
 
+using driving::idm_ego_acceleration;
+using driving::lane_following_steering;
 using driving::stanley;
 using driving::StanleyCommand;
 using testing::StraightRoadScene;
