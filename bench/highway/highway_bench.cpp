@@ -21,7 +21,7 @@ HighwayConfig highway_env_config(int lanes, int vehicles, int sim_frequency, boo
                                  double duration) {
   HighwayConfig c;
   c.scenario = highway::Scenario::kHighwayEnv;
-  c.parity = true;
+  c.parity = highway::Parity::kOn;
   c.ego.has_target_speed = false;
   c.ego.clip_persists = true;
   c.lanes = lanes;

@@ -193,9 +193,9 @@ TEST(Runner, TrainsBothLevelsOfMthrlH) {
   EXPECT_TRUE(low) << "the low level never trained";
 }
 
-// A safety module whose every call is visible: the high correction always switches to the
-// leftmost option at its shortest distance, the low correction brakes straight ahead, and the
-// assessment terminates every second step with a fixed risk term.
+// A safety module whose every call is visible: the high correction always switches to a lane
+// change (left, or right from the leftmost lane) at its shortest distance, the low correction
+// brakes straight ahead, and the assessment terminates every second step with a fixed risk term.
 class StubSafety : public Safety {
  public:
   RiskReport risk(const MotionGuidance&, const DrivingScene&) const override { return {}; }
@@ -207,7 +207,7 @@ class StubSafety : public Safety {
     seen_q = in.selected.q_values.size();
     std::vector<double> shortest(in.selected.mean_params.size(), -1.0);
     out.active = true;
-    in.to_action(0, shortest, out.action);
+    in.to_action(in.scene.ego().lane > 0 ? 0 : 2, shortest, out.action);
   }
   void correct_low(const LowCorrectionInput& in, std::span<double> action) override {
     ++low_calls;
@@ -269,10 +269,8 @@ TEST(Runner, StoresTheCorrectedHighActionInDh) {
   Runner runner(std::move(h), {.seed = 4, .n_max = 10});
   runner.run_episode(Runner::training_seed(4, 0), ActMode::kExplore);
   ASSERT_FALSE(high->options.empty());
-  // The stub selects keep (1); the correction executes the leftmost lane, or keep when the ego
-  // is already in lane 0 (hybrid_quintic records an option beyond the road edge as keep).
-  for (int o : high->options) EXPECT_TRUE(o == 0 || o == 1) << o;
-  EXPECT_NE(std::count(high->options.begin(), high->options.end(), 0), 0);
+  // The stub selects keep (1); D^h stores the lane change that the correction executed.
+  for (int o : high->options) EXPECT_TRUE(o == 0 || o == 2) << o;
 }
 
 std::string model_bytes(const Runner& runner) {

@@ -188,7 +188,7 @@ KeyTable<HighwayConfig> make_highway_keys() {
   t.add(KeySpec::choice(
             "observation", &C::observation,
             {{"paper", ObservationModel::kPaper}, {"kinematics", ObservationModel::kKinematics}})
-            .doc("paper: Eq. 17 state (42 values); kinematics: highway-env's 5x5 Kinematics"));
+            .doc("paper: Eq. 19 state (42 values); kinematics: highway-env's 5x5 Kinematics"));
   t.include(&C::paper_observation,
             KeyTable<PaperObservationParams>{
                 KeySpec::real("observation_behind", &PaperObservationParams::behind)
@@ -200,7 +200,7 @@ KeyTable<HighwayConfig> make_highway_keys() {
             });
   t.add(KeySpec::choice("reward.model", &C::reward,
                         {{"paper", RewardModel::kPaper}, {"highway_env", RewardModel::kHighwayEnv}})
-            .doc("paper: Eq. 19 without the safety terms; highway_env: highway-v0's reward"));
+            .doc("paper: Eq. 20 without the safety terms; highway_env: highway-v0's reward"));
   t.include("reward", &C::paper_reward, paper_reward_keys());
   t.include("reward", &C::highway_env_reward, highway_env_reward_keys());
   t.include("paper", &C::paper_traffic, paper_traffic_keys());

@@ -75,12 +75,17 @@ TEST(PolicySac, ActorUpdateRaisesTheSoftValueAndLeavesTheCriticsUntouched) {
   testing::run_training(*p, env, 700);
   const rl::TaggedBatch batch = p->sample_batch();
   const std::string critics_before = testing::critic_bytes(p->critics());
-  // The loss returned is the one before the step; the next call's is after it (another eps
-  // draw, so compare with a margin of the same batch: two consecutive steps keep decreasing).
-  const double loss0 = p->train_actor_and_alpha(batch);
-  p->train_actor_and_alpha(batch);
-  const double loss2 = p->train_actor_and_alpha(batch);
-  EXPECT_LT(loss2, loss0);  // loss = mean(alpha log pi - min Q): the soft value rises
+  // The loss returned is the one before the step. Each call draws other eps, so single losses
+  // are noisy: compare the mean of the first three with the mean of three after 20 steps.
+  auto mean_of_three = [&] {
+    double sum = 0;
+    for (int i = 0; i < 3; ++i) sum += p->train_actor_and_alpha(batch);
+    return sum / 3;
+  };
+  const double before = mean_of_three();
+  for (int i = 0; i < 20; ++i) p->train_actor_and_alpha(batch);
+  const double after = mean_of_three();
+  EXPECT_LT(after, before);  // loss = mean(alpha log pi - min Q): the soft value rises
   EXPECT_TRUE(testing::critic_bytes(p->critics()) == critics_before);  // bytes: no dump
 }
 
