@@ -72,7 +72,10 @@ TEST(PolicySac, ActorUpdateRaisesTheSoftValueAndLeavesTheCriticsUntouched) {
   o.auto_alpha = false;
   auto p = make(o);
   testing::DoubleIntegrator env(1);
-  testing::run_training(*p, env, 700);
+  // Just past the 500-step warm-up, while the tanh policy is far from saturating: a trained
+  // double-integrator policy sits at +-1, where the actor's gradient vanishes and a few steps
+  // change the loss less than the eps noise.
+  testing::run_training(*p, env, 520);
   const rl::TaggedBatch batch = p->sample_batch();
   const std::string critics_before = testing::critic_bytes(p->critics());
   // The loss returned is the one before the step. Each call draws other eps, so single losses
