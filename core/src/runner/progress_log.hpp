@@ -13,22 +13,27 @@ namespace mthrl::runner {
 
 class ProgressLog {
  public:
-  // `fixed` are the columns every row has, in order; rows add named extra values after them.
-  ProgressLog(std::filesystem::path path, std::vector<std::string> fixed);
+  // `fixed_header` names the columns every row has ("episode,seed,..."); rows add named extra
+  // values after them.
+  ProgressLog(std::filesystem::path path, std::string fixed_header);
 
-  // One row: the fixed columns' formatted values, and named extras (a column each, in the order
-  // first seen).
-  void add(const std::vector<std::string>& fixed_values,
-           const std::vector<std::pair<std::string, double>>& extras);
+  // One row: the fixed columns' values, comma-separated, and named extras (a column each, in
+  // the order first seen).
+  void add(std::string fixed_values, const std::vector<std::pair<std::string, double>>& extras);
 
  private:
+  struct Row {
+    std::string fixed;
+    std::vector<std::string> extra;  // by extra column, "" where the row has no value
+  };
   std::string header() const;
-  std::string format_row(std::size_t row) const;
+  std::string format_row(const Row& row) const;
   void rewrite();
 
   std::filesystem::path path_;
-  std::vector<std::string> fixed_, extra_names_;
-  std::vector<std::vector<std::string>> rows_;  // every column, "" where a row has no value
+  std::string fixed_header_;
+  std::vector<std::string> extra_names_;
+  std::vector<Row> rows_;
   std::ofstream out_;
 };
 

@@ -280,16 +280,16 @@ bool Runner::low_step(ActMode mode) {
   }
   // Line 13: the safety assessment (C of Eq. 12, the K terms of R_s in Eq. 20), then beta
   // (Eq. 11). A flat method has one segment: the episode.
-  assessment_ = {};
+  SafetyAssessment assessment;
   if (hierarchy_.safety) {
-    assessment_ = hierarchy_.safety->assess(scene, hierarchy_.guidance ? &guidance_ : nullptr,
-                                            high_correction_active_);
+    assessment = hierarchy_.safety->assess(scene, hierarchy_.guidance ? &guidance_ : nullptr,
+                                           high_correction_active_);
   }
-  const double reward = step_.reward + assessment_.reward;  // R^l = R_s + R_e + R_c
+  const double reward = step_.reward + assessment.reward;  // R^l = R_s + R_e + R_c
   segment_reward_ += reward;
   const bool beta = segment_ends({.violation = scene.violation().any(),
                                   .episode_over = step_.done(),
-                                  .safety_termination = assessment_.terminate,
+                                  .safety_termination = assessment.terminate,
                                   .steps = segment_steps_,
                                   .n_max = hierarchy_.high ? options_.n_max : segment_steps_ + 1});
   metrics_.record_step(

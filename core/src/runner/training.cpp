@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <sstream>
+#include <vector>
 
 #include "mthrl/metrics/episode_log.hpp"
 #include "progress_log.hpp"
@@ -11,25 +11,11 @@
 namespace mthrl::runner {
 namespace {
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  return cells;
-}
-
-std::vector<std::string> with_metrics(std::vector<std::string> first) {
-  const std::vector<std::string> metric = split_csv(metrics::csv_columns());
-  first.insert(first.end(), metric.begin(), metric.end());
-  return first;
-}
-
-// The means of a validation, in the order of metrics::csv_columns().
-std::vector<std::string> mean_cells(const metrics::SummaryStats& stats) {
-  std::vector<std::string> cells;
-  for (metrics::Metric m : metrics::kEpisodeColumns)
-    cells.push_back(fmt::format("{}", stats[m].mean));
-  return cells;
+// The means of a validation, comma-separated in the order of metrics::csv_columns().
+std::string mean_values(const metrics::SummaryStats& stats) {
+  std::vector<double> means;
+  for (metrics::Metric m : metrics::kEpisodeColumns) means.push_back(stats[m].mean);
+  return fmt::format("{}", fmt::join(means, ","));
 }
 
 }  // namespace
@@ -46,8 +32,8 @@ void train(Runner& runner, const std::filesystem::path& run_dir,
   const RunnerOptions& o = runner.options();
   std::filesystem::create_directories(run_dir);
   ProgressLog progress(run_dir / "progress.csv",
-                       with_metrics({"episode", "seed", "total_steps", "wall_s", "decisions"}));
-  ProgressLog validation(run_dir / "eval.csv", with_metrics({"episode", "episodes", "wall_s"}));
+                       "episode,seed,total_steps,wall_s,decisions," + metrics::csv_columns());
+  ProgressLog validation(run_dir / "eval.csv", "episode,episodes,wall_s," + metrics::csv_columns());
   std::vector<std::uint64_t> validation_seeds;
   for (int k = 0; k < o.eval_episodes; ++k) {
     validation_seeds.push_back(Runner::validation_seed(o.seed, k));
@@ -63,12 +49,9 @@ void train(Runner& runner, const std::filesystem::path& run_dir,
     const EpisodeResult r = runner.run_episode(seed, ActMode::kExplore);
     total_steps += r.metrics.steps;
     const double wall_s = wall();
-    std::vector<std::string> cells = {fmt::format("{}", episode + 1), fmt::format("{}", seed),
-                                      fmt::format("{}", total_steps), fmt::format("{:.3f}", wall_s),
-                                      fmt::format("{}", r.decisions)};
-    const std::vector<std::string> metric = split_csv(metrics::csv_values(r.metrics));
-    cells.insert(cells.end(), metric.begin(), metric.end());
-    progress.add(cells, r.losses);
+    progress.add(fmt::format("{},{},{},{:.3f},{},{}", episode + 1, seed, total_steps, wall_s,
+                             r.decisions, metrics::csv_values(r.metrics)),
+                 r.losses);
     if (callbacks.on_episode)
       callbacks.on_episode({episode + 1, o.episodes, total_steps, wall_s, &r});
 
@@ -79,11 +62,8 @@ void train(Runner& runner, const std::filesystem::path& run_dir,
         summaries.push_back(v.metrics);
       }
       const metrics::SummaryStats stats = metrics::summarize(summaries);
-      std::vector<std::string> row = {fmt::format("{}", done), fmt::format("{}", summaries.size()),
-                                      fmt::format("{:.3f}", wall())};
-      const std::vector<std::string> means = mean_cells(stats);
-      row.insert(row.end(), means.begin(), means.end());
-      validation.add(row, {});
+      validation.add(
+          fmt::format("{},{},{:.3f},{}", done, summaries.size(), wall(), mean_values(stats)), {});
       if (callbacks.on_validation) callbacks.on_validation(done, stats);
     }
     if (o.checkpoint_every > 0 && done % o.checkpoint_every == 0)

@@ -153,7 +153,6 @@ class MTHRL_API Runner {
   std::int64_t training_episodes_ = 0;  // kExplore episodes run (the safety schedule's clock)
   bool high_correction_active_ = false;
   HighCorrection correction_;
-  SafetyAssessment assessment_;
   std::unique_ptr<SegmentEnds> segment_ends_;
   metrics::EpisodeMetrics metrics_;
   bool profiling_ = false;
