@@ -1,7 +1,7 @@
-// Training throughput of MTHRL-H (configs/mthrl_h.yaml: the prototype sizes) through the runner
-// of Algorithm 1, in low-level steps per second with every update included, and where the time
-// goes (RunnerProfile: env, guidance, acting of each level, updates of each level, the Eq. 15
-// rewrite inside the low level's updates).
+// Training throughput of MTHRL-H and MTHRL-HS (configs/mthrl_h.yaml, mthrl_hs.yaml: the prototype
+// sizes) through the runner of Algorithm 1, in low-level steps per second with every update
+// included, and where the time goes (RunnerProfile: env, guidance, acting of each level, updates
+// of each level, the Eq. 15 rewrite inside the low level's updates, the safety module).
 //
 //   build/release/bench/runner_bench --benchmark_min_time=5 --benchmark_repetitions=3
 //
@@ -14,6 +14,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "mthrl/config/composer.hpp"
 #include "mthrl/config/schema.hpp"
@@ -24,20 +27,21 @@ namespace {
 
 using mthrl::runner::Runner;
 
-std::unique_ptr<Runner> mthrl_h(mthrl::Registry& registry) {
-  const std::filesystem::path config =
-      std::filesystem::path(MTHRL_SOURCE_DIR) / "configs" / "mthrl_h.yaml";
-  const mthrl::ExperimentConfig c = mthrl::validate_experiment(
-      mthrl::compose_config(config, {"high.train.start=50", "runner.seed=1"}), registry);
+std::unique_ptr<Runner> make_runner(mthrl::Registry& registry, const char* file,
+                                    std::vector<std::string> overrides) {
+  const std::filesystem::path config = std::filesystem::path(MTHRL_SOURCE_DIR) / "configs" / file;
+  overrides.insert(overrides.end(), {"high.train.start=50", "runner.seed=1"});
+  const mthrl::ExperimentConfig c =
+      mthrl::validate_experiment(mthrl::compose_config(config, overrides), registry);
   return std::make_unique<Runner>(mthrl::runner::make_hierarchy(c, registry),
                                   mthrl::runner::read_runner_options(c.runner));
 }
 
-void BM_TrainMthrlH(benchmark::State& state) {
+void train(benchmark::State& state, const char* config, std::vector<std::string> overrides) {
   mthrl::Registry registry(mthrl::Registry::Options{
       .plugin_dirs = {MTHRL_PLUGIN_DIR}, .use_environment = false, .use_default_dir = false});
   registry.discover();
-  std::unique_ptr<Runner> runner = mthrl_h(registry);
+  std::unique_ptr<Runner> runner = make_runner(registry, config, std::move(overrides));
   std::int64_t episode = 0, steps = 0;
   bool high_trained = false;
   while (steps < 2000 || !high_trained) {
@@ -61,11 +65,17 @@ void BM_TrainMthrlH(benchmark::State& state) {
                                    {"low_act", p.low_act},
                                    {"low_update", p.low_update},
                                    {"high_update", p.high_update},
-                                   {"bootstrap", p.bootstrap}}) {
+                                   {"bootstrap", p.bootstrap},
+                                   {"safety", p.safety}}) {
     state.counters[std::string("share_") + name] = part / p.total;
   }
 }
-BENCHMARK(BM_TrainMthrlH)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(train, mthrl_h, "mthrl_h.yaml", std::vector<std::string>{})
+    ->Unit(benchmark::kMillisecond);
+// eta at its final 0.9 from the start, so that the corrections act as they do late in training.
+BENCHMARK_CAPTURE(train, mthrl_hs, "mthrl_hs.yaml",
+                  std::vector<std::string>{"safety.eta.initial=0.9"})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

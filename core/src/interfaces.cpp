@@ -55,6 +55,11 @@ void Guidance::update_and_encode(MotionGuidance& guidance, const DrivingScene& s
 Safety::~Safety() = default;
 void Safety::setup(const SafetySetup&) {}
 void Safety::begin_episode(std::int64_t, ActMode) {}
+RiskReport Safety::risk(const MotionGuidance& guidance, const DrivingScene& scene) const {
+  RiskReport out;
+  risk_into(guidance, scene, out);
+  return out;
+}
 void Safety::save_state(std::ostream&) const {}
 void Safety::load_state(std::istream&) {}
 ActionValueQuery::~ActionValueQuery() = default;

@@ -80,7 +80,27 @@ TEST_P(EveryMethod, TrainsBrieflyAndItsModelEvaluates) {
 
 INSTANTIATE_TEST_SUITE_P(Configs, EveryMethod,
                          ::testing::Values("ppo", "gen_h_rl", "class_hrl", "rl_pta", "mhrl_i",
-                                           "skill_critic", "mthrl_h"));
+                                           "skill_critic", "mthrl_h", "mthrl_hs"));
+
+TEST(Eval, StepsRecordWhatTheSafetyModuleDid) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path dir = testing::scratch_dir("run") / "run";
+  ASSERT_EQ(train("mthrl_hs", dir).status, 0);
+  const std::filesystem::path out = testing::scratch_dir("test") / "out";
+  ASSERT_EQ(run_host({"eval", dir.string(), "--episodes", "1", "--out", out.string(), "--set",
+                      "env.duration=20"})
+                .status,
+            0);
+  const std::vector<std::string> steps = lines(read(out / "steps.csv"));
+  ASSERT_GT(steps.size(), 1u);
+  EXPECT_THAT(steps[0], ::testing::EndsWith(",K_h,K_l,high_corrected,low_corrected,safety_stop"));
+  // Traffic surrounds the ego from the start, so K^l is positive on the first step.
+  std::vector<std::string> cells;
+  std::istringstream row(steps[1]);
+  for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  ASSERT_EQ(cells.size(), 19u);
+  EXPECT_GT(std::stod(cells[15]), 0.0) << steps[1];
+}
 
 TEST(Eval, ARuleConfigEvaluatesWithoutTraining) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";

@@ -19,7 +19,8 @@ namespace {
 
 std::unique_ptr<Registry> load_plugins() {
   return testing::load_plugins({"mthrl_env_highway.so", "mthrl_guidance_hybrid_quintic.so",
-                                "mthrl_policy_td3.so", "mthrl_policy_pac.so"});
+                                "mthrl_policy_td3.so", "mthrl_policy_pac.so",
+                                "mthrl_safety_apf.so"});
 }
 
 // A small, fast low level that trains from the 10th transition on; DDPG's target has no
@@ -198,7 +199,9 @@ TEST(Runner, TrainsBothLevelsOfMthrlH) {
 // brakes straight ahead, and the assessment terminates every second step with a fixed risk term.
 class StubSafety : public Safety {
  public:
-  RiskReport risk(const MotionGuidance&, const DrivingScene&) const override { return {}; }
+  void risk_into(const MotionGuidance&, const DrivingScene&, RiskReport& out) const override {
+    out = {};
+  }
   void begin_episode(std::int64_t episode, ActMode mode) override {
     episodes.emplace_back(episode, mode);
   }
@@ -209,11 +212,12 @@ class StubSafety : public Safety {
     out.active = true;
     in.to_action(in.scene.ego().lane > 0 ? 0 : 2, shortest, out.action);
   }
-  void correct_low(const LowCorrectionInput& in, std::span<double> action) override {
+  bool correct_low(const LowCorrectionInput& in, std::span<double> action) override {
     ++low_calls;
     had_value = in.action_value != nullptr;
     action[0] = 0.0;   // steering
     action[1] = -1.0;  // acceleration
+    return true;
   }
   SafetyAssessment assess(const DrivingScene&, const MotionGuidance* g, bool active) override {
     guided = g != nullptr;
@@ -271,6 +275,52 @@ TEST(Runner, StoresTheCorrectedHighActionInDh) {
   ASSERT_FALSE(high->options.empty());
   // The stub selects keep (1); D^h stores the lane change that the correction executed.
   for (int o : high->options) EXPECT_TRUE(o == 0 || o == 2) << o;
+}
+
+// The APF module at eta 0.9 from the start and a threshold that every risk reaches: the steps
+// of one training episode, as the metrics record them.
+struct ApfEpisode {
+  EpisodeResult result;
+  std::vector<metrics::SafetyRecord> steps;
+};
+
+ApfEpisode apf_episode(const std::string& settings) {
+  Fixture f;
+  Hierarchy h = f.hierarchy();
+  h.safety = testing::make<Safety>(*f.registry, "apf",
+                                   "{threshold: 1.0e-9, eta: {initial: 0.9}, " + settings + "}");
+  Runner runner(std::move(h), {.episodes = 10, .seed = 4, .n_max = kNMax});
+  ApfEpisode e;
+  runner.set_step_sink([&](const metrics::StepSample& s) { e.steps.push_back(s.safety); });
+  e.result = runner.run_episode(Runner::training_seed(4, 0), ActMode::kExplore);
+  return e;
+}
+
+TEST(Runner, TheApfModuleCorrectsEveryRiskyDecisionAndStep) {
+  const ApfEpisode e = apf_episode("");
+  ASSERT_FALSE(e.steps.empty());
+  EXPECT_EQ(e.result.metrics.high_corrected, 1.0);
+  // Every step with a neighbour in range is risky at this threshold.
+  EXPECT_GT(e.result.metrics.low_corrected, 0.9);
+  EXPECT_GT(e.result.metrics.k_low, 0.0);
+  // C never fires while the high correction acts, so the segments run to n_max.
+  EXPECT_EQ(e.result.metrics.safety_stops, 0.0);
+  EXPECT_EQ(e.result.decisions, (e.result.metrics.steps + kNMax - 1) / kNMax);
+  for (const metrics::SafetyRecord& s : e.steps) EXPECT_TRUE(s.high_corrected);
+  // The K terms of R_s are in the training reward only.
+  EXPECT_LT(e.result.metrics.tr_train, e.result.metrics.tr);
+}
+
+TEST(Runner, WithoutTheHighCorrectionTheApfTerminationShortensSegments) {
+  const ApfEpisode e = apf_episode("high_correction: false, low_correction: false");
+  ASSERT_FALSE(e.steps.empty());
+  EXPECT_EQ(e.result.metrics.high_corrected, 0.0);
+  EXPECT_EQ(e.result.metrics.low_corrected, 0.0);
+  EXPECT_GT(e.result.metrics.safety_stops, 0.0);
+  EXPECT_GT(e.result.decisions, (e.result.metrics.steps + kNMax - 1) / kNMax);
+  std::int64_t stops = 0;
+  for (const metrics::SafetyRecord& s : e.steps) stops += s.stop ? 1 : 0;
+  EXPECT_EQ(static_cast<double>(stops), e.result.metrics.safety_stops);
 }
 
 std::string model_bytes(const Runner& runner) {

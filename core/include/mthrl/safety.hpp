@@ -13,6 +13,7 @@
 // The module owns its schedule of eta (the paper: 0 -> 0.9 over the first 80% of training) and
 // its threshold K_th, so that every key has one home.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "mthrl/action_value.hpp"
+#include "mthrl/bounds.hpp"
 #include "mthrl/guidance.hpp"
 #include "mthrl/plugin.hpp"
 #include "mthrl/policy.hpp"
@@ -31,6 +33,9 @@ struct SafetySetup {
   double control_period = 0.1;         // T_l [s]
   std::int64_t training_episodes = 0;  // the run's budget (runner.episodes)
   std::uint64_t seed = 0;              // for any random stream of the module
+  Bounds action;                       // the env's low-level action (EnvSpec::action)
+  std::size_t steering_index = 0;      // where steering [rad] and acceleration [m/s^2] are in it
+  std::size_t acceleration_index = 1;
 };
 
 // What the high-level correction sees (Algorithm 1, line 7).
@@ -59,7 +64,7 @@ struct HighCorrection {
 // What the low-level correction sees (Algorithm 1, line 10).
 struct LowCorrectionInput {
   const DrivingScene& scene;
-  std::span<const float> z;                  // the low level's state (s, G_u)
+  std::span<const float> z{};                // the low level's state (s, G_u)
   const MotionGuidance* guidance = nullptr;  // G_u; null for a method without guidance
   ActionValueQuery* action_value = nullptr;  // Q^l(z, .), when the low level has one
 };
@@ -72,9 +77,13 @@ struct SafetyAssessment {
   double reward = 0;       // the K terms of R_s (Eq. 20), added to the low-level reward
 };
 
+// The risk severity of one guidance on one scene (Eq. 21), and where it comes from.
 struct RiskReport {
-  std::vector<double> point_risk;  // per path point
-  int risky_points = 0;            // K: points above the threshold
+  double severity = 0;  // K, in [0, 1): the mean of point_risk
+  // Per path point j (in the guidance's order): I_j max_k rho_j^k, the summands of Eq. 21.
+  std::vector<double> point_risk;
+  // The id (VehicleState::id) of the neighbour that contributes most to K; -1 when K is 0.
+  int worst_vehicle = -1;
 };
 
 class MTHRL_API Safety : public PluginObject {
@@ -86,10 +95,16 @@ class MTHRL_API Safety : public PluginObject {
   // kGreedy for validation and test episodes.
   virtual void begin_episode(std::int64_t episode, ActMode mode);
 
-  virtual RiskReport risk(const MotionGuidance& guidance, const DrivingScene& scene) const = 0;
+  // K of `guidance` (up to date on `scene`) against the scene's vehicles, written over `out`,
+  // reusing its storage.
+  virtual void risk_into(const MotionGuidance& guidance, const DrivingScene& scene,
+                         RiskReport& out) const = 0;
+  // risk_into() into a fresh report.
+  RiskReport risk(const MotionGuidance& guidance, const DrivingScene& scene) const;
   virtual void correct_high(const HighCorrectionInput& in, HighCorrection& out) = 0;
-  // Corrects the selected low-level action (physical units) in place.
-  virtual void correct_low(const LowCorrectionInput& in, std::span<double> action) = 0;
+  // Corrects the selected low-level action (physical units) in place; returns whether it
+  // replaced it (eta K^l >= K_th).
+  virtual bool correct_low(const LowCorrectionInput& in, std::span<double> action) = 0;
   virtual SafetyAssessment assess(const DrivingScene& scene, const MotionGuidance* guidance,
                                   bool high_correction_active) = 0;
 

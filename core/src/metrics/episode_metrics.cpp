@@ -62,7 +62,8 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
                .lane = ego.lane,
                .target_lane = target,
                .collision = false,
-               .scoring_reward = in.scoring_reward};
+               .scoring_reward = in.scoring_reward,
+               .safety = in.safety};
 
   // Sums of the per-step metrics.
   ++steps_;
@@ -75,6 +76,10 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
   offset_ += std::abs(s.centre_offset);
   ttc_current_ += s.ttc_current;
   ttc_target_ += s.ttc_target;
+  risk_low_ += in.safety.risk_low;
+  high_corrected_ += in.safety.high_corrected ? 1 : 0;
+  low_corrected_ += in.safety.low_corrected ? 1 : 0;
+  safety_stops_ += in.safety.stop ? 1 : 0;
 
   // A collision counts at its onset only.
   const bool colliding = scene.violation().collision;
@@ -111,7 +116,11 @@ EpisodeSummary EpisodeMetrics::finish() const {
           .ttc_t = ttc_target_ / n,
           .tr_train = tr_train_,
           .steps = steps_,
-          .time_s = time_};
+          .time_s = time_,
+          .k_low = risk_low_ / n,
+          .high_corrected = static_cast<double>(high_corrected_) / n,
+          .low_corrected = static_cast<double>(low_corrected_) / n,
+          .safety_stops = static_cast<double>(safety_stops_)};
 }
 
 }  // namespace mthrl::metrics

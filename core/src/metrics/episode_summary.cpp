@@ -30,6 +30,14 @@ std::string_view csv_name(Metric m) {
       return "steps";
     case Metric::kTimeS:
       return "time_s";
+    case Metric::kKLow:
+      return "K_l";
+    case Metric::kHighCorrected:
+      return "high_corrected";
+    case Metric::kLowCorrected:
+      return "low_corrected";
+    case Metric::kSafetyStops:
+      return "safety_stops";
   }
   return "?";
 }
@@ -62,6 +70,14 @@ double EpisodeSummary::value(Metric m) const {
       return static_cast<double>(steps);
     case Metric::kTimeS:
       return time_s;
+    case Metric::kKLow:
+      return k_low;
+    case Metric::kHighCorrected:
+      return high_corrected;
+    case Metric::kLowCorrected:
+      return low_corrected;
+    case Metric::kSafetyStops:
+      return safety_stops;
   }
   return 0;
 }

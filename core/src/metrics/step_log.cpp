@@ -12,14 +12,17 @@ namespace mthrl::metrics {
 StepLog::StepLog()
     : text_(
           "episode,step,time_s,speed,acceleration,steering,centre_offset,CDD,TTC_C,TTC_T,lane,"
-          "target_lane,collision,reward\n") {}
+          "target_lane,collision,reward,K_h,K_l,high_corrected,low_corrected,safety_stop\n") {}
 
 void StepLog::add(std::int64_t episode, const StepSample& s) {
   // fmt's "{}" prints a double in its shortest exact form, like detail::exact().
-  fmt::format_to(std::back_inserter(text_), "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", episode,
-                 s.step, s.time_s, s.speed, s.acceleration, s.steering, s.centre_offset,
+  const SafetyRecord& k = s.safety;
+  fmt::format_to(std::back_inserter(text_),
+                 "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", episode, s.step,
+                 s.time_s, s.speed, s.acceleration, s.steering, s.centre_offset,
                  std::abs(s.centre_offset), s.ttc_current, s.ttc_target, s.lane, s.target_lane,
-                 s.collision ? 1 : 0, s.scoring_reward);
+                 s.collision ? 1 : 0, s.scoring_reward, k.risk_high, k.risk_low,
+                 k.high_corrected ? 1 : 0, k.low_corrected ? 1 : 0, k.stop ? 1 : 0);
   ++rows_;
 }
 

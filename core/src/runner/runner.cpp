@@ -127,7 +127,10 @@ Runner::Runner(Hierarchy hierarchy, const RunnerOptions& options)
   if (h.safety) {
     h.safety->setup({.control_period = spec.control_period,
                      .training_episodes = options_.episodes,
-                     .seed = rl::derive_seed(options_.seed, "safety")});
+                     .seed = rl::derive_seed(options_.seed, "safety"),
+                     .action = spec.action,
+                     .steering_index = steering_index_,
+                     .acceleration_index = acceleration_index_});
   }
   if (auto* consumer = dynamic_cast<SceneConsumer*>(h.low.get())) {
     consumer->bind_scene(&h.env->scene(), h.guidance ? &guidance_ : nullptr);
@@ -222,14 +225,17 @@ void Runner::decide(ActMode mode) {
     Timed t(profiling_, profile_.high_act);
     hierarchy_.high->act(high_state_, mode, high_out_);
   }
-  Timed t(profiling_, profile_.guidance);
-  // Line 6: G_t = Psi(o_t, a^h_t), the normalised parameters mapped onto this state's bounds.
-  high_map_.to_action(high_out_, space_, action_);
-  guidance.build_into(action_, scene, guidance_);
+  {
+    // Line 6: G_t = Psi(o_t, a^h_t), the normalised parameters mapped onto this state's bounds.
+    Timed t(profiling_, profile_.guidance);
+    high_map_.to_action(high_out_, space_, action_);
+    guidance.build_into(action_, scene, guidance_);
+  }
   // Line 7: the high-level safety correction (Eq. 8-9); when active, G^[s] replaces G_t. D^h
   // stores what the guidance executes, normalised again.
   high_correction_active_ = false;
   if (hierarchy_.safety) {
+    Timed t(profiling_, profile_.safety);
     const HighCorrectionInput in{
         .scene = scene,
         .selected = high_out_,
@@ -243,6 +249,7 @@ void Runner::decide(ActMode mode) {
     high_correction_active_ = correction_.active;
     if (correction_.active) guidance.build_into(correction_.action, scene, guidance_);
   }
+  Timed t(profiling_, profile_.guidance);
   high_map_.to_executed(high_out_, guidance_.action, space_, high_executed_);
   guidance.encode(guidance_, std::span<float>(z_).subspan(observation_size_));
 }
@@ -254,14 +261,16 @@ bool Runner::low_step(ActMode mode) {
     Timed t(profiling_, profile_.low_act);
     hierarchy_.low->act(z_, mode, low_out_);
   }
+  bool low_corrected = false;
   if (hierarchy_.safety) {
     // Line 10: the low-level safety correction (Eq. 10), in place.
-    const DrivingScene& before = env.scene();
-    hierarchy_.safety->correct_low({.scene = before,
-                                    .z = z_,
-                                    .guidance = hierarchy_.guidance ? &guidance_ : nullptr,
-                                    .action_value = low_value_},
-                                   low_out_.continuous);
+    Timed t(profiling_, profile_.safety);
+    low_corrected =
+        hierarchy_.safety->correct_low({.scene = env.scene(),
+                                        .z = z_,
+                                        .guidance = hierarchy_.guidance ? &guidance_ : nullptr,
+                                        .action_value = low_value_},
+                                       low_out_.continuous);
   }
   {
     // Line 11.
@@ -282,6 +291,7 @@ bool Runner::low_step(ActMode mode) {
   // (Eq. 11). A flat method has one segment: the episode.
   SafetyAssessment assessment;
   if (hierarchy_.safety) {
+    Timed t(profiling_, profile_.safety);
     assessment = hierarchy_.safety->assess(scene, hierarchy_.guidance ? &guidance_ : nullptr,
                                            high_correction_active_);
   }
@@ -298,7 +308,12 @@ bool Runner::low_step(ActMode mode) {
               .scoring_reward = step_.reward,
               .training_reward = reward,
               .period = env.spec().control_period,
-              .target_lane = hierarchy_.guidance ? guidance_.target_lane : scene.ego().lane});
+              .target_lane = hierarchy_.guidance ? guidance_.target_lane : scene.ego().lane,
+              .safety = {.risk_high = assessment.risk_high,
+                         .risk_low = assessment.risk_low,
+                         .high_corrected = high_correction_active_,
+                         .low_corrected = low_corrected,
+                         .stop = assessment.terminate}});
   // Line 14: the D^l row and the low level's update.
   if (mode == ActMode::kExplore && low_learns_) {
     Timed timed(profiling_, profile_.low_update);

@@ -2,15 +2,14 @@
 
 #include <memory>
 
+#include "mthrl/driving/controller_keys.hpp"
 #include "rule_policy.hpp"
 
 namespace mthrl::rule {
 
 namespace {
 
-using driving::IdmParams;
 using driving::LaneFollowerParams;
-using driving::StanleyOptions;
 
 const KeyTable<ControllerOptions>& keys() {
   using O = ControllerOptions;
@@ -41,29 +40,8 @@ const KeyTable<ControllerOptions>& keys() {
                       .at_least(0)
                       .doc("look-ahead time for the lane heading [s]"),
               });
-    t.include(
-        "idm", &O::idm,
-        KeyTable<IdmParams>{
-            KeySpec::real("comfort_acc_max", &IdmParams::comfort_acc_max)
-                .above(0)
-                .doc("a_max [m/s^2]"),
-            KeySpec::real("comfort_acc_min", &IdmParams::comfort_acc_min)
-                .below(0)
-                .doc("-b [m/s^2]"),
-            KeySpec::real("distance_wanted", &IdmParams::distance_wanted)
-                .at_least(0)
-                .doc("d0, centre to centre [m]"),
-            KeySpec::real("time_wanted", &IdmParams::time_wanted).at_least(0).doc("T [s]"),
-            KeySpec::real("delta", &IdmParams::delta).above(0).doc("acceleration exponent"),
-            KeySpec::real("acc_max", &IdmParams::acc_max).above(0).doc("|a| clip of IDM [m/s^2]"),
-        });
-    t.include("stanley", &O::stanley,
-              KeyTable<StanleyOptions>{
-                  KeySpec::real("gain", &StanleyOptions::gain).at_least(0).doc("k [1/s]"),
-                  KeySpec::real("max_steering", &StanleyOptions::max_steering)
-                      .above(0)
-                      .doc("Stanley's steering clip [rad]"),
-              });
+    t.include("idm", &O::idm, driving::idm_keys());
+    t.include("stanley", &O::stanley, driving::stanley_keys());
     return t;
   }();
   return table;

@@ -24,7 +24,9 @@
 //              stays crashed counts once;  CR_episode = 1 if any collision, else 0;
 //   TTC_C    = mean ttc_to_leader(ego().lane, ttc_cap);
 //   TTC_T    = mean ttc_to_leader(target_lane, ttc_cap), target_lane defaulting to ego().lane;
-//   TLC      = lane changes, counted when the ego has settled in a new lane (below).
+//   TLC      = lane changes, counted when the ego has settled in a new lane (below);
+//   K_l, high_corrected, low_corrected = means of SafetyRecord's risk_low and flags;
+//   safety_stops = steps whose SafetyRecord::stop is set.
 //
 // Lane changes: the accumulator keeps a reference lane, the ego's lane at begin(). After a step,
 // when the ego's lane differs from the reference lane and the ego is within
@@ -51,6 +53,15 @@
 
 namespace mthrl::metrics {
 
+// What the safety module did at one step (all zero without a `safety:` section).
+struct SafetyRecord {
+  double risk_high = 0;         // K^h of the guidance being driven (Eq. 21)
+  double risk_low = 0;          // K^l after the step
+  bool high_corrected = false;  // the guidance is the high correction's choice (Eq. 8)
+  bool low_corrected = false;   // the low correction replaced this step's action (Eq. 10)
+  bool stop = false;            // C ended the segment at this step (Eq. 12)
+};
+
 // What the runner knows about one low-level step besides the scene after it.
 struct StepRecordInput {
   double steering = 0;        // executed steering [rad], after any safety correction
@@ -61,6 +72,7 @@ struct StepRecordInput {
   double period = 0.1;  // the control period T_l of this step [s], > 0
   // The lane the guidance steers to; kCurrentLane (a method without guidance): the ego's lane.
   int target_lane = kCurrentLane;
+  SafetyRecord safety{};
 
   static constexpr int kCurrentLane = -1;
 };
@@ -79,6 +91,7 @@ struct StepSample {
   int target_lane = 0;
   bool collision = false;  // a collision counted at this step
   double scoring_reward = 0;
+  SafetyRecord safety;
 };
 
 struct EpisodeMetricsOptions {
@@ -120,6 +133,8 @@ class MTHRL_API EpisodeMetrics {
   double speed_ = 0, steering_ = 0, acceleration_ = 0, offset_ = 0;
   double ttc_current_ = 0, ttc_target_ = 0;
   std::int64_t collisions_ = 0;
+  double risk_low_ = 0;
+  std::int64_t high_corrected_ = 0, low_corrected_ = 0, safety_stops_ = 0;
   bool in_collision_ = false;
   // Lane changes: settled changes so far, the reference lane, and the ego's latest lane.
   std::int64_t lane_changes_ = 0;

@@ -7,7 +7,9 @@
 //   for (metrics::Metric m : metrics::kEpisodeColumns) row += fmt::format(",{}", s.value(m));
 //
 // Column names (every CSV uses them, in this order):
-//   TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s
+//   TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s,
+//   K_l,high_corrected,low_corrected,safety_stops
+// The last four say what the safety module did (zero without one).
 
 #include <array>
 #include <cstdint>
@@ -19,28 +21,34 @@ namespace mthrl::metrics {
 
 // One column of an EpisodeSummary. The order is the CSV order above.
 enum class Metric {
-  kTR,         // T_l x sum of the scoring reward (Eq. 20 without the K terms)
-  kDS,         // mean ego speed [m/s]
-  kTLC,        // lane changes in the episode
-  kAS,         // mean |steering| [rad]
-  kAA,         // mean |acceleration| [m/s^2]
-  kCDD,        // mean |offset from the current lane's centreline| [m]
-  kCRStep,     // collisions / steps
-  kCREpisode,  // 1 if the episode had a collision, else 0
-  kTTCC,       // mean TTC to the leader in the current lane, capped [s]
-  kTTCT,       // mean TTC to the leader in the target lane, capped [s]
-  kTRTrain,    // T_l x sum of the training reward (Eq. 20 with the K terms)
-  kSteps,      // low-level steps
-  kTimeS,      // simulated time: sum of T_l [s]
+  kTR,             // T_l x sum of the scoring reward (Eq. 20 without the K terms)
+  kDS,             // mean ego speed [m/s]
+  kTLC,            // lane changes in the episode
+  kAS,             // mean |steering| [rad]
+  kAA,             // mean |acceleration| [m/s^2]
+  kCDD,            // mean |offset from the current lane's centreline| [m]
+  kCRStep,         // collisions / steps
+  kCREpisode,      // 1 if the episode had a collision, else 0
+  kTTCC,           // mean TTC to the leader in the current lane, capped [s]
+  kTTCT,           // mean TTC to the leader in the target lane, capped [s]
+  kTRTrain,        // T_l x sum of the training reward (Eq. 20 with the K terms)
+  kSteps,          // low-level steps
+  kTimeS,          // simulated time: sum of T_l [s]
+  kKLow,           // mean risk severity K^l after each step (Eq. 21)
+  kHighCorrected,  // share of steps driven on a guidance the high correction chose (Eq. 8)
+  kLowCorrected,   // share of steps whose action the low correction replaced (Eq. 10)
+  kSafetyStops,    // segments ended by the safety-aware termination C (Eq. 12)
 };
 
-inline constexpr int kMetricCount = 13;
+inline constexpr int kMetricCount = 17;
 
 // Every column in CSV order.
 inline constexpr std::array<Metric, kMetricCount> kEpisodeColumns = {
-    Metric::kTR,      Metric::kDS,     Metric::kTLC,       Metric::kAS,   Metric::kAA,
-    Metric::kCDD,     Metric::kCRStep, Metric::kCREpisode, Metric::kTTCC, Metric::kTTCT,
-    Metric::kTRTrain, Metric::kSteps,  Metric::kTimeS};
+    Metric::kTR,         Metric::kDS,   Metric::kTLC,           Metric::kAS,
+    Metric::kAA,         Metric::kCDD,  Metric::kCRStep,        Metric::kCREpisode,
+    Metric::kTTCC,       Metric::kTTCT, Metric::kTRTrain,       Metric::kSteps,
+    Metric::kTimeS,      Metric::kKLow, Metric::kHighCorrected, Metric::kLowCorrected,
+    Metric::kSafetyStops};
 
 // The CSV name of a column ("TR", "CR_step", "TTC_C", ...).
 MTHRL_API std::string_view csv_name(Metric m);
@@ -59,6 +67,10 @@ struct EpisodeSummary {
   double tr_train = 0;
   std::int64_t steps = 0;
   double time_s = 0;
+  double k_low = 0;
+  double high_corrected = 0;
+  double low_corrected = 0;
+  double safety_stops = 0;
 
   // The column `m` as a double (steps converted).
   MTHRL_API double value(Metric m) const;

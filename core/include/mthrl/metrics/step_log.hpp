@@ -9,11 +9,12 @@
 //
 // steps.csv: a header line, then one line per step in the order added:
 //   episode,step,time_s,speed,acceleration,steering,centre_offset,CDD,TTC_C,TTC_T,lane,
-//   target_lane,collision,reward
+//   target_lane,collision,reward,K_h,K_l,high_corrected,low_corrected,safety_stop
 // acceleration and steering are the executed commands, signed; centre_offset is signed and CDD is
 // its absolute value; collision is 0 or 1; reward is the scoring reward. Numbers are printed in
-// their shortest exact form, as in episodes.csv. Rows are formatted as they arrive into one text
-// buffer (about 120 bytes a step).
+// their shortest exact form, as in episodes.csv. The last five columns are the step's
+// SafetyRecord (zero without a safety module). Rows are formatted as they arrive into one text
+// buffer (about 150 bytes a step).
 
 #include <cstdint>
 #include <filesystem>

@@ -81,6 +81,7 @@ struct RunnerProfile {
   double low_act = 0;      // the low level's act()
   double low_update = 0;   // the low level's observe() and update(), the Eq. 15 target included
   double high_update = 0;  // the high level's observe() and update()
+  double safety = 0;       // the safety module's corrections and assessments (its builds too)
   double bootstrap = 0;    // of low_update: the Eq. 15 rewrite (target decisions, rebuilt guidance)
   double total = 0;        // the whole of run_episode()
   std::int64_t steps = 0;  // low-level steps
