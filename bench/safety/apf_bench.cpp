@@ -25,8 +25,19 @@ namespace {
 
 using mthrl::runner::Hierarchy;
 
+int count_neighbours(const mthrl::DrivingScene& scene) {
+  int n = 0;
+  const int lane = scene.ego().lane;
+  for (int l = lane - 1; l <= lane + 1; ++l) {
+    for (mthrl::Side side : {mthrl::Side::kFront, mthrl::Side::kRear}) {
+      n += scene.neighbour(l, side).has_value() ? 1 : 0;
+    }
+  }
+  return n;
+}
+
 // MTHRL-HS's env, guidance and safety module (K_th tiny, so that every correction acts), the env
-// run for 5 s with a zero action so that traffic surrounds the ego.
+// run for 5 s with a zero action so that traffic surrounds the ego on every side.
 struct Scenario {
   mthrl::Registry registry{mthrl::Registry::Options{
       .plugin_dirs = {MTHRL_PLUGIN_DIR}, .use_environment = false, .use_default_dir = false}};
@@ -46,9 +57,14 @@ struct Scenario {
     h = mthrl::runner::make_hierarchy(c, registry);
     h.safety->setup({.action = h.env->spec().action});
     h.safety->begin_episode(0, mthrl::ActMode::kGreedy);
-    h.env->reset(7);
+    // The first seed whose ego has all six neighbours after 5 s.
     std::vector<double> zero(h.env->spec().action.size(), 0.0);
-    for (int i = 0; i < 50; ++i) h.env->step(zero);
+    for (std::uint64_t seed = 1; neighbours < 6; ++seed) {
+      h.env->reset(seed);
+      for (int i = 0; i < 50 && !h.env->step(zero).done(); ++i) {
+      }
+      neighbours = count_neighbours(h.env->scene());
+    }
     const mthrl::DrivingScene& scene = h.env->scene();
     h.guidance->action_space_into(scene, space);
     map = mthrl::runner::HighActionMap(space);
@@ -58,12 +74,6 @@ struct Scenario {
     selected.q_values = {1.0, 2.0, 3.0};
     map.to_action(selected, space, action);
     h.guidance->build_into(action, scene, guidance);
-    const int lane = scene.ego().lane;
-    for (int l = lane - 1; l <= lane + 1; ++l) {
-      for (mthrl::Side side : {mthrl::Side::kFront, mthrl::Side::kRear}) {
-        neighbours += scene.neighbour(l, side).has_value() ? 1 : 0;
-      }
-    }
   }
 
   mthrl::HighAction action;
@@ -74,6 +84,15 @@ Scenario& scenario() {
   return s;
 }
 
+// The same counters on every benchmark (the CSV reporter needs them all in each row): the scene
+// that they measure.
+void describe_scene(benchmark::State& state) {
+  const Scenario& s = scenario();
+  state.counters["points"] = static_cast<double>(s.guidance.points.size());
+  state.counters["neighbours"] = s.neighbours;
+  state.counters["K"] = s.h.safety->risk(s.guidance, s.h.env->scene()).severity;
+}
+
 void BM_BuildGuidance(benchmark::State& state) {
   Scenario& s = scenario();
   mthrl::MotionGuidance g;
@@ -81,6 +100,7 @@ void BM_BuildGuidance(benchmark::State& state) {
     s.h.guidance->build_into(s.action, s.h.env->scene(), g);
     benchmark::DoNotOptimize(g.points.data());
   }
+  describe_scene(state);
 }
 BENCHMARK(BM_BuildGuidance);
 
@@ -89,11 +109,9 @@ void BM_Risk(benchmark::State& state) {
   mthrl::RiskReport report;
   for (auto _ : state) {
     s.h.safety->risk_into(s.guidance, s.h.env->scene(), report);
-    benchmark::DoNotOptimize(report.severity);
+    benchmark::DoNotOptimize(report);  // not the double: GCC may write a register's bits back
   }
-  state.counters["points"] = static_cast<double>(s.guidance.points.size());
-  state.counters["neighbours"] = s.neighbours;
-  state.counters["K"] = report.severity;
+  describe_scene(state);
 }
 BENCHMARK(BM_Risk);
 
@@ -114,7 +132,8 @@ void BM_HighCorrection(benchmark::State& state) {
     s.h.safety->correct_high(in, out);
     benchmark::DoNotOptimize(out.action.option);
   }
-  state.counters["active"] = out.active ? 1 : 0;
+  if (!out.active) state.SkipWithError("the high correction did not act");
+  describe_scene(state);
 }
 BENCHMARK(BM_HighCorrection);
 
@@ -126,6 +145,7 @@ void BM_LowCorrectionToThePrior(benchmark::State& state) {
     benchmark::DoNotOptimize(
         s.h.safety->correct_low({.scene = s.h.env->scene(), .guidance = &s.guidance}, action));
   }
+  describe_scene(state);
 }
 BENCHMARK(BM_LowCorrectionToThePrior);
 

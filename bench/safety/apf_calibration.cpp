@@ -32,6 +32,7 @@ namespace {
 using mthrl::runner::Runner;
 
 constexpr double kWindow = 2.0;  // [s] before a collision
+constexpr double kLead = 0.5;    // [s]: a warning this early leaves time to act
 constexpr double kEta = 0.9;
 constexpr std::uint64_t kSeed = 1;
 
@@ -44,6 +45,7 @@ struct Step {
 struct Group {
   std::vector<double> risks;
   std::vector<double> collision_peaks;  // per collision: the largest K^l of its last 2 s
+  std::vector<double> early_peaks;      // the same without its last 0.5 s
 };
 
 struct Drive {
@@ -71,12 +73,14 @@ Drive drive(const mthrl::Registry& registry, const std::string& config, int epis
     std::vector<bool> near(steps.size(), false);
     for (std::size_t i = 0; i < steps.size(); ++i) {
       if (!steps[i].collision) continue;
-      double peak = 0;
+      double peak = 0, early = 0;
       for (std::size_t j = i + 1; j-- > 0 && steps[j].time > steps[i].time - kWindow - 1e-9;) {
         near[j] = true;
         peak = std::max(peak, steps[j].risk);
+        if (steps[j].time <= steps[i].time - kLead + 1e-9) early = std::max(early, steps[j].risk);
       }
       d.before_collision.collision_peaks.push_back(peak);
+      d.before_collision.early_peaks.push_back(early);
     }
     for (std::size_t i = 0; i < steps.size(); ++i) {
       (near[i] ? d.before_collision : d.ordinary).risks.push_back(steps[i].risk);
@@ -91,10 +95,11 @@ double quantile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
+// The percentage of `v` that eta K >= K_th flags.
 double flagged(const std::vector<double>& v, double threshold) {
   if (v.empty()) return 0;
   const auto n = std::count_if(v.begin(), v.end(), [&](double k) { return kEta * k >= threshold; });
-  return static_cast<double>(n) / static_cast<double>(v.size());
+  return 100.0 * static_cast<double>(n) / static_cast<double>(v.size());
 }
 
 void distribution_row(const char* name, const std::vector<double>& v) {
@@ -126,17 +131,18 @@ int main(int argc, char** argv) {
   distribution_row("untrained, the other steps", untrained.ordinary.risks);
 
   fmt::print(
-      "\nShare flagged by 0.9 K^l >= K_th: of the steps, and of the collisions with a flag "
-      "in their last 2 s.\n\n");
+      "\nShare flagged by 0.9 K^l >= K_th: of the steps; of the collisions with a flag in their "
+      "last 2 s (warned), and in their last 2 s but 0.5 s (early).\n\n");
   fmt::print(
-      "| K_th | (i) ordinary steps | (ii) steps before a collision | (ii) collisions "
-      "warned | IDM + Stanley collisions warned |\n|---|---|---|---|---|\n");
-  for (double threshold : {0.02, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5}) {
-    fmt::print("| {} | {:.2%} | {:.2%} | {:.2%} | {:.2%} |\n", threshold,
-               flagged(rule.ordinary.risks, threshold),
-               flagged(untrained.before_collision.risks, threshold),
-               flagged(untrained.before_collision.collision_peaks, threshold),
-               flagged(rule.before_collision.collision_peaks, threshold));
+      "| K_th | (i) ordinary steps | (ii) steps before a collision | (ii) collisions warned | "
+      "early | IDM + Stanley collisions warned | early |\n|---|---|---|---|---|---|---|\n");
+  for (double threshold : {0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.325, 0.35, 0.375, 0.4, 0.45, 0.5}) {
+    const Group& u = untrained.before_collision;
+    const Group& r = rule.before_collision;
+    fmt::print("| {} | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% | {:.2f}% |\n", threshold,
+               flagged(rule.ordinary.risks, threshold), flagged(u.risks, threshold),
+               flagged(u.collision_peaks, threshold), flagged(u.early_peaks, threshold),
+               flagged(r.collision_peaks, threshold), flagged(r.early_peaks, threshold));
   }
   return 0;
 }

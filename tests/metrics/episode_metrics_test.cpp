@@ -57,6 +57,27 @@ TEST_F(EpisodeMetricsTest, TotalRewardIsThePeriodTimesTheSumOfTheScoringReward) 
   EXPECT_DOUBLE_EQ(s.time_s, 0.3);
 }
 
+TEST_F(EpisodeMetricsTest, SafetyColumnsAreMeansAndCountsOfTheSafetyRecords) {
+  metrics_.begin(scene_);
+  step_at(kWidth, {.safety = {.risk_low = 0.5, .high_corrected = true, .low_corrected = true}});
+  step_at(kWidth, {.safety = {.risk_low = 0.25, .high_corrected = true, .stop = true}});
+  step_at(kWidth, {.safety = {.risk_low = 0.0}});
+  step_at(kWidth, {.safety = {.risk_low = 0.25, .stop = true}});
+  const EpisodeSummary s = metrics_.finish();
+  EXPECT_DOUBLE_EQ(s.k_low, 1.0 / 4);
+  EXPECT_DOUBLE_EQ(s.high_corrected, 2.0 / 4);
+  EXPECT_DOUBLE_EQ(s.low_corrected, 1.0 / 4);
+  EXPECT_EQ(s.safety_stops, 2.0);
+  // The next episode starts from nothing.
+  metrics_.begin(scene_);
+  step_at(kWidth, {.safety = {.risk_low = 0.125}});
+  const EpisodeSummary next = metrics_.finish();
+  EXPECT_DOUBLE_EQ(next.k_low, 0.125);
+  EXPECT_EQ(next.high_corrected, 0.0);
+  EXPECT_EQ(next.low_corrected, 0.0);
+  EXPECT_EQ(next.safety_stops, 0.0);
+}
+
 TEST_F(EpisodeMetricsTest, TrainingRewardDefaultsToTheScoringReward) {
   metrics_.begin(scene_);
   step_at(kWidth, {

@@ -23,12 +23,18 @@ const EpisodeSummary kEpisode = {.tr = 84.5,
                                  .ttc_t = 9.5,
                                  .tr_train = 80,
                                  .steps = 1000,
-                                 .time_s = 100};
+                                 .time_s = 100,
+                                 .k_low = 0.25,
+                                 .high_corrected = 0.5,
+                                 .low_corrected = 0.125,
+                                 .safety_stops = 2};
 
 TEST(EpisodeLogTest, ColumnsAreTheCsvNamesInOrder) {
   EXPECT_EQ(csv_columns(),
-            "TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s");
-  EXPECT_EQ(csv_values(kEpisode), "84.5,12.25,3,0.0125,0.3,0.1,0.001,1,9,9.5,80,1000,100");
+            "TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s,K_l,"
+            "high_corrected,low_corrected,safety_stops");
+  EXPECT_EQ(csv_values(kEpisode),
+            "84.5,12.25,3,0.0125,0.3,0.1,0.001,1,9,9.5,80,1000,100,0.25,0.5,0.125,2");
 }
 
 TEST(EpisodeLogTest, OneRowPerEpisodeWithItsEpisodeAndSeed) {
@@ -37,9 +43,9 @@ TEST(EpisodeLogTest, OneRowPerEpisodeWithItsEpisodeAndSeed) {
   log.add(1, 18446744073709551615u, {.tr = -1.0 / 3, .steps = 1, .time_s = 0.1});
   EXPECT_EQ(log.csv(),
             "episode,seed,TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,"
-            "time_s\n"
-            "0,1000,84.5,12.25,3,0.0125,0.3,0.1,0.001,1,9,9.5,80,1000,100\n"
-            "1,18446744073709551615,-0.3333333333333333,0,0,0,0,0,0,0,0,0,0,1,0.1\n");
+            "time_s,K_l,high_corrected,low_corrected,safety_stops\n"
+            "0,1000,84.5,12.25,3,0.0125,0.3,0.1,0.001,1,9,9.5,80,1000,100,0.25,0.5,0.125,2\n"
+            "1,18446744073709551615,-0.3333333333333333,0,0,0,0,0,0,0,0,0,0,1,0.1,0,0,0,0\n");
   ASSERT_EQ(log.summaries().size(), 2u);
   EXPECT_DOUBLE_EQ(log.summaries()[0].ds, 12.25);
   EXPECT_EQ(log.rows()[1].seed, 18446744073709551615u);
@@ -72,12 +78,17 @@ TEST(StepLogTest, OneRowPerStep) {
                 .lane = 1,
                 .target_lane = 2,
                 .collision = true,
-                .scoring_reward = 0.75});
+                .scoring_reward = 0.75,
+                .safety = {.risk_high = 0.5,
+                           .risk_low = 0.25,
+                           .high_corrected = true,
+                           .low_corrected = false,
+                           .stop = true}});
   EXPECT_EQ(steps.rows(), 1);
   EXPECT_EQ(steps.csv(),
             "episode,step,time_s,speed,acceleration,steering,centre_offset,CDD,TTC_C,TTC_T,lane,"
-            "target_lane,collision,reward\n"
-            "3,7,0.8,19.5,-1.25,0.02,-0.5,0.5,4,10,1,2,1,0.75\n");
+            "target_lane,collision,reward,K_h,K_l,high_corrected,low_corrected,safety_stop\n"
+            "3,7,0.8,19.5,-1.25,0.02,-0.5,0.5,4,10,1,2,1,0.75,0.5,0.25,1,0,1\n");
 
   const std::filesystem::path path = testing::scratch_dir() / "steps.csv";
   steps.write_csv(path);

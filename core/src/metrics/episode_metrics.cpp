@@ -34,6 +34,8 @@ void EpisodeMetrics::begin(const DrivingScene& scene) {
   speed_ = steering_ = acceleration_ = offset_ = 0;
   ttc_current_ = ttc_target_ = 0;
   collisions_ = 0;
+  risk_low_ = 0;
+  high_corrected_ = low_corrected_ = safety_stops_ = 0;
   in_collision_ = scene.violation().collision;
   lane_changes_ = 0;
   reference_lane_ = lane_ = scene.ego().lane;

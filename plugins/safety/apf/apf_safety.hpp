@@ -42,7 +42,7 @@ struct PriorOptions {
 };
 
 struct ApfOptions {
-  double threshold = 0.3;  // K_th, on K of Eq. 21 (a weighted mean in [0, 1))
+  double threshold = 0.35;  // K_th, on K of Eq. 21 (a weighted mean in [0, 1)); calibrated
   EtaSchedule eta;
   RiskOptions risk;
   PriorOptions prior;

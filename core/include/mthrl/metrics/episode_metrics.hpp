@@ -91,7 +91,7 @@ struct StepSample {
   int target_lane = 0;
   bool collision = false;  // a collision counted at this step
   double scoring_reward = 0;
-  SafetyRecord safety;
+  SafetyRecord safety{};
 };
 
 struct EpisodeMetricsOptions {
