@@ -40,16 +40,18 @@ void ApfSafety::risk_into(const MotionGuidance& guidance, const DrivingScene& sc
   out.severity = severity(guidance, neighbours, options_.risk, out.point_risk, &out.worst_vehicle);
 }
 
-double ApfSafety::severity_on(const MotionGuidance& guidance, const DrivingScene& scene) {
-  if (neighbours_.lane != guidance.frame.lane) {
-    gather_neighbours(scene, guidance.frame.lane, options_.risk, neighbours_);
-  }
+double ApfSafety::measure(const MotionGuidance& guidance, const DrivingScene& scene) {
+  gather_neighbours(scene, guidance.frame.lane, options_.risk, neighbours_);
+  return severity(guidance, neighbours_, options_.risk);
+}
+
+double ApfSafety::measure_again(const MotionGuidance& guidance, const DrivingScene& scene) {
+  if (neighbours_.lane != guidance.frame.lane) return measure(guidance, scene);
   return severity(guidance, neighbours_, options_.risk);
 }
 
 void ApfSafety::correct_high(const HighCorrectionInput& in, HighCorrection& out) {
-  gather_neighbours(in.scene, in.guidance.frame.lane, options_.risk, neighbours_);
-  risk_high_ = severity_on(in.guidance, in.scene);
+  risk_high_ = measure(in.guidance, in.scene);
   out.active = options_.high_correction && risky(risk_high_);
   if (!out.active) return;
 
@@ -71,7 +73,7 @@ void ApfSafety::correct_high(const HighCorrectionInput& in, HighCorrection& out)
     HighAction& candidate = candidates_[static_cast<std::size_t>(o)];
     in.to_action(o, values, candidate);
     in.build(candidate, candidate_guidance_);
-    const double k = severity_on(candidate_guidance_, in.scene);
+    const double k = measure_again(candidate_guidance_, in.scene);
     if (k < least_risk) {
       least_risk = k;
       least_risky = o;
@@ -90,8 +92,7 @@ void ApfSafety::correct_high(const HighCorrectionInput& in, HighCorrection& out)
 
 bool ApfSafety::correct_low(const LowCorrectionInput& in, std::span<double> action) {
   if (!options_.low_correction || in.guidance == nullptr) return false;
-  gather_neighbours(in.scene, in.guidance->frame.lane, options_.risk, neighbours_);
-  if (!risky(severity_on(*in.guidance, in.scene))) return false;
+  if (!risky(measure(*in.guidance, in.scene))) return false;
 
   // a^{l,r}: IDM for the acceleration, Stanley on the guidance for the steering, in the bounds.
   const std::size_t n = action.size();
@@ -134,10 +135,7 @@ bool ApfSafety::correct_low(const LowCorrectionInput& in, std::span<double> acti
 SafetyAssessment ApfSafety::assess(const DrivingScene& scene, const MotionGuidance* guidance,
                                    bool high_correction_active) {
   SafetyAssessment a{.risk_high = risk_high_};
-  if (guidance != nullptr) {
-    gather_neighbours(scene, guidance->frame.lane, options_.risk, neighbours_);
-    a.risk_low = severity_on(*guidance, scene);
-  }
+  if (guidance != nullptr) a.risk_low = measure(*guidance, scene);
   a.terminate = options_.termination && risky(a.risk_low) && !high_correction_active;
   if (options_.risk_reward) a.reward = -options_.risk_weight * (a.risk_high + a.risk_low);
   return a;

@@ -77,9 +77,11 @@ class ApfSafety : public Safety {
   const ApfOptions& options() const { return options_; }
 
  private:
-  // K of `guidance` on `scene`, whose neighbours_ are gathered already unless they are on
-  // another lane than the guidance's frame.
-  double severity_on(const MotionGuidance& guidance, const DrivingScene& scene);
+  // K of `guidance` on `scene`, its neighbours gathered into neighbours_.
+  double measure(const MotionGuidance& guidance, const DrivingScene& scene);
+  // The same on the scene of the last measure() (another candidate of one decision): the
+  // neighbours are gathered again only for a guidance on another reference lane.
+  double measure_again(const MotionGuidance& guidance, const DrivingScene& scene);
   bool risky(double k) const { return eta_ * k >= options_.threshold; }
 
   ApfOptions options_;
