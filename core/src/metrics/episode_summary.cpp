@@ -1,5 +1,7 @@
 #include "mthrl/metrics/episode_summary.hpp"
 
+#include <cmath>
+
 namespace mthrl::metrics {
 
 std::string_view csv_name(Metric m) {
@@ -80,6 +82,50 @@ double EpisodeSummary::value(Metric m) const {
       return safety_stops;
   }
   return 0;
+}
+
+void EpisodeSummary::set(Metric m, double v) {
+  switch (m) {
+    case Metric::kTR:
+      tr = v;
+      return;
+    case Metric::kDS:
+      ds = v;
+      return;
+    case Metric::kTLC:
+      tlc = v;
+      return;
+    case Metric::kAS:
+      as = v;
+      return;
+    case Metric::kAA:
+      aa = v;
+      return;
+    case Metric::kCDD:
+      cdd = v;
+      return;
+    case Metric::kCRStep:
+      cr_step = v;
+      return;
+    case Metric::kCREpisode:
+      cr_episode = v;
+      return;
+    case Metric::kTTCC:
+      ttc_c = v;
+      return;
+    case Metric::kTTCT:
+      ttc_t = v;
+      return;
+    case Metric::kTRTrain:
+      tr_train = v;
+      return;
+    case Metric::kSteps:
+      steps = std::llround(v);
+      return;
+    case Metric::kTimeS:
+      time_s = v;
+      return;
+  }
 }
 
 }  // namespace mthrl::metrics

@@ -5,6 +5,7 @@
 //   log.add(episode, seed, accumulator.finish());
 //   log.write_csv(out_dir / "episodes.csv");   // atomically
 //   metrics::summarize(log.summaries());        // mean(std) per column
+//   metrics::EpisodeLog::read_csv(path);        // the log back, exactly (a sweep's aggregate)
 //
 // episodes.csv: a header line, then one line per episode in the order added:
 //   episode,seed,TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mthrl/export.hpp"
@@ -47,6 +49,12 @@ class MTHRL_API EpisodeLog {
   std::string csv() const;
   // Writes csv() to path with write_file_atomically(); throws std::runtime_error naming the path.
   void write_csv(const std::filesystem::path& path) const;
+
+  // The log that csv() printed as `text`, every number exactly as it was. Throws
+  // std::runtime_error "<origin>:<line>: ..." for another header or a malformed row.
+  static EpisodeLog parse_csv(std::string_view text, const std::string& origin);
+  // parse_csv() of the file at path; throws std::runtime_error naming the path.
+  static EpisodeLog read_csv(const std::filesystem::path& path);
 
  private:
   std::vector<EpisodeRow> rows_;

@@ -74,6 +74,8 @@ struct EpisodeSummary {
 
   // The column `m` as a double (steps converted).
   MTHRL_API double value(Metric m) const;
+  // Sets the column `m` (steps rounded to the nearest integer), the inverse of value().
+  MTHRL_API void set(Metric m, double v);
 };
 
 }  // namespace mthrl::metrics
