@@ -8,6 +8,7 @@ packages=(
   cmake ninja-build g++ pkg-config git clang-format
   libboost-dev libeigen3-dev libyaml-cpp-dev libfmt-dev libceres-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  openmpi-bin libopenmpi-dev
 )
 
 missing=()
