@@ -42,9 +42,30 @@ target_link_libraries(mthrl_core PUBLIC mthrl_flags Eigen3::Eigen Boost::headers
                                  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 set_target_properties(mthrl_core PROPERTIES OUTPUT_NAME mthrl_core)
 
+# The commit the host is built from, recorded by `mthrl sweep` in every run directory: regenerated
+# at every build (the script rewrites the source only when the commit changes).
+set(mthrl_build_commit_source ${PROJECT_BINARY_DIR}/generated/build_commit.cpp)
+add_custom_target(mthrl_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${mthrl_build_commit_source}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${mthrl_build_commit_source}
+  COMMENT "Recording the build's commit")
+
 add_executable(mthrl host/main.cpp host/cli_eval.cpp host/cli_plugins.cpp host/cli_train.cpp
-                     host/cli_validate.cpp host/host_context.cpp host/run_setup.cpp)
+                     host/cli_validate.cpp host/cli_sweep.cpp host/host_context.cpp
+                     host/run_setup.cpp host/child_process.cpp host/sweep_file.cpp
+                     host/sweep_plan.cpp host/sweep_run.cpp host/sweep_progress.cpp
+                     host/sweep_workers.cpp host/sweep_aggregate.cpp ${mthrl_build_commit_source})
+add_dependencies(mthrl mthrl_build_commit)
 target_link_libraries(mthrl PRIVATE mthrl::core CLI11::CLI11)
+# The Open MPI backend of `mthrl sweep` (optional: without MPI, sweeps run on local workers and
+# Slurm arrays only).
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_sources(mthrl PRIVATE host/sweep_mpi.cpp)
+  target_link_libraries(mthrl PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(mthrl PRIVATE MTHRL_WITH_MPI=1)
+endif()
 target_compile_definitions(mthrl PRIVATE MTHRL_VERSION="${PROJECT_VERSION}")
 set_target_properties(mthrl PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")
 add_dependencies(mthrl mthrl_plugins)

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 
+#include "clock_text.hpp"
 #include "mthrl/config/resolved.hpp"
 #include "mthrl/runner/training.hpp"
 #include "run_setup.hpp"
@@ -21,11 +22,6 @@ struct TrainArgs {
   std::vector<std::string> overrides;
   std::string run_dir;
 };
-
-std::string clock_text(double seconds) {
-  const auto s = static_cast<long long>(seconds + 0.5);
-  return fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
-}
 
 // A live line on a terminal (redrawn at most 5 times a second), else a plain line every 5% of
 // the episodes.

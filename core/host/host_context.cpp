@@ -26,7 +26,8 @@ PluginSearch PluginSearch::scan(int argc, char** argv) {
 }
 
 HostContext::HostContext(const PluginSearch& search)
-    : registry(Registry::Options{.plugin_dirs = search.dirs,
+    : search(search),
+      registry(Registry::Options{.plugin_dirs = search.dirs,
                                  .use_environment = !search.only_given_dirs,
                                  .use_default_dir = !search.only_given_dirs}) {}
 

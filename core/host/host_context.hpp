@@ -29,6 +29,7 @@ struct PluginSearch {
 
 struct HostContext {
   explicit HostContext(const PluginSearch& search);
+  PluginSearch search;  // for the child processes of `mthrl sweep`, which must find the same
   Registry registry;
 };
 

@@ -23,6 +23,9 @@ Handler add_train_verb(CLI::App& app, HostContext& context);
 // `mthrl eval RUN_DIR|CONFIG [--episodes N] [--set KEY=VALUE]... [--out DIR] [--seed-base N]`.
 Handler add_eval_verb(CLI::App& app, HostContext& context);
 
+// `mthrl sweep SWEEP [--out DIR] [--workers N] [--list | --index I | --aggregate]`.
+Handler add_sweep_verb(CLI::App& app, HostContext& context);
+
 // One subcommand per PluginCommand of the discovered plugins (e.g. `mthrl highway-replay`); the
 // arguments after the verb are passed through untouched.
 std::vector<std::pair<CLI::App*, Handler>> add_plugin_verbs(CLI::App& app, HostContext& context);

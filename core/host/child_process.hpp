@@ -1,0 +1,16 @@
+#pragma once
+// Runs this same `mthrl` executable as a child process: a sweep's runs are `mthrl train` and
+// `mthrl eval` of their own, so that a run that crashes takes nothing else down with it.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mthrl::host {
+
+// Runs /proc/self/exe with `args` (argv[1]...), stdin from /dev/null, stdout and stderr appended
+// to `log`, and waits for it. Returns its exit status, or 128 + the signal that killed it.
+// Throws std::runtime_error when it cannot be started.
+int run_self(const std::vector<std::string>& args, const std::filesystem::path& log);
+
+}  // namespace mthrl::host

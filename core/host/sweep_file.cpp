@@ -1,0 +1,203 @@
+#include "sweep_file.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <string_view>
+
+#include "mthrl/config/composer.hpp"
+#include "mthrl/config/error.hpp"
+#include "mthrl/config/key_spec.hpp"
+#include "mthrl/config/suggest.hpp"
+
+namespace mthrl::host {
+namespace {
+
+const char* describe(const ConfigNode& node) {
+  switch (node.kind()) {
+    case ConfigNode::Kind::kNull:
+      return "nothing";
+    case ConfigNode::Kind::kScalar:
+      return "a scalar";
+    case ConfigNode::Kind::kSequence:
+      return "a list";
+    case ConfigNode::Kind::kMap:
+      return "a map";
+  }
+  return "?";
+}
+
+void expect(bool ok, const ConfigNode& node, const std::string& path, const char* what) {
+  if (!ok)
+    throw ConfigError(node.where(), path, fmt::format("expected {}, got {}", what, describe(node)));
+}
+
+// Refuses any key of `map` not in `known`, at the key's own position.
+void check_keys(const ConfigNode& map, const std::string& path,
+                const std::vector<std::string>& known) {
+  expect(map.is_map(), map, path, "a map");
+  for (const auto& [key, value] : map.entries()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      throw ConfigError(map.key_where(key), join_key(path, key),
+                        fmt::format("unknown key of {}{}", path.empty() ? "a sweep file" : path,
+                                    suggestion(key, known)));
+    }
+  }
+}
+
+const ConfigNode& required(const ConfigNode& map, const std::string& key, const std::string& path) {
+  const ConfigNode* node = map.find(key);
+  if (node == nullptr) throw ConfigError(map.where(), path, fmt::format("needs '{}'", key));
+  return *node;
+}
+
+const std::vector<ConfigNode>& list(const ConfigNode& node, const std::string& path) {
+  expect(node.is_sequence() && !node.items().empty(), node, path, "a non-empty list");
+  return node.items();
+}
+
+const std::string& text(const ConfigNode& node, const std::string& path) {
+  expect(node.is_scalar(), node, path, "a scalar");
+  return node.text();
+}
+
+template <class T>
+T natural(const ConfigNode& node, const std::string& path, T least) {
+  const std::string& t = text(node, path);
+  T value = 0;
+  const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (error != std::errc() || end != t.data() + t.size() || value < least) {
+    throw ConfigError(node.where(), path,
+                      fmt::format("expected an integer >= {}, got '{}'", least, t));
+  }
+  return value;
+}
+
+// A row of the aggregate and part of a directory name: letters, digits and "._+-" only.
+std::string name(const ConfigNode& node, const std::string& path) {
+  const std::string& t = text(node, path);
+  const bool ok = !t.empty() && std::all_of(t.begin(), t.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) ||
+           std::string_view("._+-").find(c) != std::string_view::npos;
+  });
+  if (!ok) throw ConfigError(node.where(), path, "expected a name of letters, digits and ._+-");
+  return t;
+}
+
+// A config path, relative to the file the path is written in (which may be an included one).
+std::filesystem::path config_path(const ConfigNode& node, const std::string& path) {
+  const std::filesystem::path written = text(node, path);
+  return (std::filesystem::path(node.where().file).parent_path() / written).lexically_normal();
+}
+
+// --set assignments; runner.seed is the seeds axis and no override's to make.
+std::vector<std::string> overrides(const ConfigNode* node, const std::string& path) {
+  std::vector<std::string> out;
+  if (node == nullptr) return out;
+  for (const ConfigNode& item : list(*node, path)) {
+    const std::string& assignment = text(item, path);
+    if (assignment.starts_with("runner.seed=")) {
+      throw ConfigError(item.where(), path, "runner.seed is the sweep's seeds axis, not a --set");
+    }
+    out.push_back(assignment);
+  }
+  return out;
+}
+
+std::vector<std::string> joined(std::vector<std::string> first,
+                                const std::vector<std::string>& second) {
+  first.insert(first.end(), second.begin(), second.end());
+  return first;
+}
+
+SweepEvalSpec eval_spec(const ConfigNode* node) {
+  SweepEvalSpec eval;
+  if (node == nullptr) return eval;
+  check_keys(*node, "eval", {"episodes", "seed_base", "set"});
+  if (const ConfigNode* n = node->find("episodes")) eval.episodes = natural(*n, "eval.episodes", 1);
+  if (const ConfigNode* n = node->find("seed_base")) {
+    eval.seed_base = natural<std::uint64_t>(*n, "eval.seed_base", 0);
+  }
+  eval.overrides = overrides(node->find("set"), "eval.set");
+  return eval;
+}
+
+// configs x variants x seeds.
+void add_grid(const ConfigNode& root, const std::vector<std::string>& common,
+              std::vector<SweepRunSpec>& runs) {
+  const ConfigNode* configs = root.find("configs");
+  const ConfigNode* seeds = root.find("seeds");
+  const ConfigNode* variants = root.find("variants");
+  if (configs == nullptr) {
+    for (const ConfigNode* stray : {seeds, variants}) {
+      if (stray != nullptr) throw ConfigError(stray->where(), "", "a grid needs 'configs'");
+    }
+    return;
+  }
+  if (seeds == nullptr) throw ConfigError(configs->where(), "configs", "a grid needs 'seeds'");
+  std::vector<std::uint64_t> seed_values;
+  for (const ConfigNode& seed : list(*seeds, "seeds")) {
+    seed_values.push_back(natural<std::uint64_t>(seed, "seeds", 0));
+  }
+  // No variants: one unnamed variant without overrides.
+  std::vector<std::pair<std::string, std::vector<std::string>>> variant_sets = {{"", {}}};
+  if (variants != nullptr) {
+    expect(variants->is_map() && !variants->entries().empty(), *variants, "variants",
+           "a non-empty map");
+    variant_sets.clear();
+    for (const auto& [key, value] : variants->entries()) {
+      const std::string path = join_key("variants", key);
+      variant_sets.emplace_back(name(ConfigNode::scalar(key, variants->key_where(key)), path),
+                                overrides(&value, path));
+    }
+  }
+  for (const ConfigNode& config : list(*configs, "configs")) {
+    const std::filesystem::path file = config_path(config, "configs");
+    for (const auto& [variant, variant_overrides] : variant_sets) {
+      const std::string method =
+          variant.empty() ? file.stem().string() : file.stem().string() + "-" + variant;
+      for (const std::uint64_t seed : seed_values) {
+        runs.push_back({.method = method,
+                        .config = file,
+                        .seed = seed,
+                        .overrides = joined(common, variant_overrides)});
+      }
+    }
+  }
+}
+
+void add_list(const ConfigNode& root, const std::vector<std::string>& common,
+              std::vector<SweepRunSpec>& runs) {
+  const ConfigNode* entries = root.find("runs");
+  if (entries == nullptr) return;
+  for (const ConfigNode& entry : list(*entries, "runs")) {
+    check_keys(entry, "runs", {"config", "seed", "set", "name"});
+    const std::filesystem::path file =
+        config_path(required(entry, "config", "runs"), "runs.config");
+    const ConfigNode* method = entry.find("name");
+    runs.push_back({.method = method != nullptr ? name(*method, "runs.name") : file.stem().string(),
+                    .config = file,
+                    .seed = natural<std::uint64_t>(required(entry, "seed", "runs"), "runs.seed", 0),
+                    .overrides = joined(common, overrides(entry.find("set"), "runs.set"))});
+  }
+}
+
+}  // namespace
+
+SweepSpec read_sweep_file(const std::filesystem::path& file) {
+  const ConfigNode root = load_config(file);
+  check_keys(root, "", {"configs", "seeds", "variants", "runs", "set", "eval"});
+  const std::vector<std::string> common = overrides(root.find("set"), "set");
+  SweepSpec spec;
+  add_grid(root, common, spec.runs);
+  add_list(root, common, spec.runs);
+  if (spec.runs.empty()) {
+    throw ConfigError(root.where(), "", "no runs: give 'configs' and 'seeds', or 'runs'");
+  }
+  spec.eval = eval_spec(root.find("eval"));
+  return spec;
+}
+
+}  // namespace mthrl::host

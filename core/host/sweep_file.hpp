@@ -1,0 +1,48 @@
+#pragma once
+// The sweep file of `mthrl sweep`, read strictly: an unknown key, a wrong type or a missing part
+// is a ConfigError at its file:line:column, with a did-you-mean for misspelt keys.
+//
+//   configs: [../mthrl_h.yaml, ../ppo.yaml]  # the grid's methods (relative to this file)
+//   seeds: [0, 1, 2, 3, 4]                   # runner.seed of the grid's runs
+//   variants:                                # optional third grid axis: named --set groups
+//     lr3e-4: [high.lr=3e-4]
+//   runs:                                    # a list of runs instead of (or after) the grid
+//     - {config: ../ppo.yaml, seed: 7, set: [low.lr=1e-4], name: ppo_lr}
+//   set: [runner.episodes=100]               # --set of every run, before its own
+//   eval: {episodes: 100, seed_base: 0, set: [env.duration=20]}   # the test of every run
+//
+// The grid is configs x variants x seeds, in that order (seeds innermost). A run's row in the
+// aggregate is its config's stem ("mthrl_h"), "<stem>-<variant>" in a variant, or the list
+// entry's `name`.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mthrl::host {
+
+struct SweepRunSpec {
+  std::string method;  // the row of the aggregate
+  std::filesystem::path config;
+  std::uint64_t seed = 0;              // runner.seed
+  std::vector<std::string> overrides;  // the sweep's `set`, then the variant's or the run's own
+};
+
+// What `mthrl eval` of every run is given.
+struct SweepEvalSpec {
+  int episodes = 100;
+  std::uint64_t seed_base = 0;
+  std::vector<std::string> overrides;
+};
+
+struct SweepSpec {
+  std::vector<SweepRunSpec> runs;  // in sweep order: the grid, then the list
+  SweepEvalSpec eval;
+};
+
+// Reads and checks `file` (an `include:` at its top is honoured as in experiment configs).
+// Throws ConfigError.
+SweepSpec read_sweep_file(const std::filesystem::path& file);
+
+}  // namespace mthrl::host

@@ -1,0 +1,34 @@
+#pragma once
+// One run of a sweep: `mthrl train` into its .partial directory, `mthrl eval` of it, the stamp
+// (sweep-run.yaml: identity, method, seed, build), then one rename to its final directory. A run
+// found complete is skipped; an unfinished one is restarted from scratch, its partial directory
+// removed (no run resumes from a checkpoint yet).
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sweep_plan.hpp"
+
+namespace mthrl::host {
+
+struct RunOutcome {
+  enum class Status { kDone, kSkipped, kFailed };
+  Status status = Status::kDone;
+  std::string error;  // kFailed: the failing command's last line of output
+  double wall_s = 0;
+};
+
+// `global_args` are the host options the children need (--plugin-dir ...). Never throws for a
+// failure of the run itself: that is the outcome.
+RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
+                       const std::vector<std::string>& global_args);
+
+// The last non-empty line of a run's log (the one-line error of a failing `mthrl` verb), or "".
+std::string last_log_line(const std::filesystem::path& log);
+
+// The build (commit) recorded in a complete run's stamp.
+std::string run_build(const SweepPlan& plan, const PlannedRun& run);
+
+}  // namespace mthrl::host
