@@ -92,24 +92,39 @@ std::filesystem::path config_path(const ConfigNode& node, const std::string& pat
   return (std::filesystem::path(node.where().file).parent_path() / written).lexically_normal();
 }
 
-// --set assignments; runner.seed is the seeds axis and no override's to make.
-std::vector<std::string> overrides(const ConfigNode* node, const std::string& path) {
-  std::vector<std::string> out;
+// --set assignments and where each is written.
+struct Overrides {
+  std::vector<std::string> assignments;
+  std::vector<SourceLocation> wheres;
+};
+
+// runner.seed is the seeds axis and no override's to make.
+Overrides overrides(const ConfigNode* node, const std::string& path) {
+  Overrides out;
   if (node == nullptr) return out;
   for (const ConfigNode& item : list(*node, path)) {
     const std::string& assignment = text(item, path);
     if (assignment.starts_with("runner.seed=")) {
       throw ConfigError(item.where(), path, "runner.seed is the sweep's seeds axis, not a --set");
     }
-    out.push_back(assignment);
+    out.assignments.push_back(assignment);
+    out.wheres.push_back(item.where());
   }
   return out;
 }
 
-std::vector<std::string> joined(std::vector<std::string> first,
-                                const std::vector<std::string>& second) {
-  first.insert(first.end(), second.begin(), second.end());
-  return first;
+// A run of `config` at `seed` with the overrides `first`, then `second`.
+SweepRunSpec make_run(std::string method, std::filesystem::path config, const ConfigNode& seed,
+                      const std::string& seed_path, Overrides first, const Overrides& second) {
+  first.assignments.insert(first.assignments.end(), second.assignments.begin(),
+                           second.assignments.end());
+  first.wheres.insert(first.wheres.end(), second.wheres.begin(), second.wheres.end());
+  return {.method = std::move(method),
+          .config = std::move(config),
+          .seed = natural<std::uint64_t>(seed, seed_path, 0),
+          .overrides = std::move(first.assignments),
+          .override_wheres = std::move(first.wheres),
+          .seed_where = seed.where()};
 }
 
 SweepEvalSpec eval_spec(const ConfigNode* node) {
@@ -120,13 +135,14 @@ SweepEvalSpec eval_spec(const ConfigNode* node) {
   if (const ConfigNode* n = node->find("seed_base")) {
     eval.seed_base = natural<std::uint64_t>(*n, "eval.seed_base", 0);
   }
-  eval.overrides = overrides(node->find("set"), "eval.set");
+  Overrides set = overrides(node->find("set"), "eval.set");
+  eval.overrides = std::move(set.assignments);
+  eval.override_wheres = std::move(set.wheres);
   return eval;
 }
 
 // configs x variants x seeds.
-void add_grid(const ConfigNode& root, const std::vector<std::string>& common,
-              std::vector<SweepRunSpec>& runs) {
+void add_grid(const ConfigNode& root, const Overrides& common, std::vector<SweepRunSpec>& runs) {
   const ConfigNode* configs = root.find("configs");
   const ConfigNode* seeds = root.find("seeds");
   const ConfigNode* variants = root.find("variants");
@@ -137,12 +153,9 @@ void add_grid(const ConfigNode& root, const std::vector<std::string>& common,
     return;
   }
   if (seeds == nullptr) throw ConfigError(configs->where(), "configs", "a grid needs 'seeds'");
-  std::vector<std::uint64_t> seed_values;
-  for (const ConfigNode& seed : list(*seeds, "seeds")) {
-    seed_values.push_back(natural<std::uint64_t>(seed, "seeds", 0));
-  }
+  const std::vector<ConfigNode>& seed_nodes = list(*seeds, "seeds");
   // No variants: one unnamed variant without overrides.
-  std::vector<std::pair<std::string, std::vector<std::string>>> variant_sets = {{"", {}}};
+  std::vector<std::pair<std::string, Overrides>> variant_sets = {{"", {}}};
   if (variants != nullptr) {
     expect(variants->is_map() && !variants->entries().empty(), *variants, "variants",
            "a non-empty map");
@@ -158,18 +171,14 @@ void add_grid(const ConfigNode& root, const std::vector<std::string>& common,
     for (const auto& [variant, variant_overrides] : variant_sets) {
       const std::string method =
           variant.empty() ? file.stem().string() : file.stem().string() + "-" + variant;
-      for (const std::uint64_t seed : seed_values) {
-        runs.push_back({.method = method,
-                        .config = file,
-                        .seed = seed,
-                        .overrides = joined(common, variant_overrides)});
+      for (const ConfigNode& seed : seed_nodes) {
+        runs.push_back(make_run(method, file, seed, "seeds", common, variant_overrides));
       }
     }
   }
 }
 
-void add_list(const ConfigNode& root, const std::vector<std::string>& common,
-              std::vector<SweepRunSpec>& runs) {
+void add_list(const ConfigNode& root, const Overrides& common, std::vector<SweepRunSpec>& runs) {
   const ConfigNode* entries = root.find("runs");
   if (entries == nullptr) return;
   for (const ConfigNode& entry : list(*entries, "runs")) {
@@ -177,10 +186,9 @@ void add_list(const ConfigNode& root, const std::vector<std::string>& common,
     const std::filesystem::path file =
         config_path(required(entry, "config", "runs"), "runs.config");
     const ConfigNode* method = entry.find("name");
-    runs.push_back({.method = method != nullptr ? name(*method, "runs.name") : file.stem().string(),
-                    .config = file,
-                    .seed = natural<std::uint64_t>(required(entry, "seed", "runs"), "runs.seed", 0),
-                    .overrides = joined(common, overrides(entry.find("set"), "runs.set"))});
+    runs.push_back(make_run(method != nullptr ? name(*method, "runs.name") : file.stem().string(),
+                            file, required(entry, "seed", "runs"), "runs.seed", common,
+                            overrides(entry.find("set"), "runs.set")));
   }
 }
 
@@ -189,7 +197,7 @@ void add_list(const ConfigNode& root, const std::vector<std::string>& common,
 SweepSpec read_sweep_file(const std::filesystem::path& file) {
   const ConfigNode root = load_config(file);
   check_keys(root, "", {"configs", "seeds", "variants", "runs", "set", "eval"});
-  const std::vector<std::string> common = overrides(root.find("set"), "set");
+  const Overrides common = overrides(root.find("set"), "set");
   SweepSpec spec;
   add_grid(root, common, spec.runs);
   add_list(root, common, spec.runs);

@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "mthrl/config/source.hpp"
+
 namespace mthrl::host {
 
 struct SweepRunSpec {
@@ -27,6 +29,8 @@ struct SweepRunSpec {
   std::filesystem::path config;
   std::uint64_t seed = 0;              // runner.seed
   std::vector<std::string> overrides;  // the sweep's `set`, then the variant's or the run's own
+  std::vector<SourceLocation> override_wheres;  // where each override is written
+  SourceLocation seed_where;
 };
 
 // What `mthrl eval` of every run is given.
@@ -34,6 +38,7 @@ struct SweepEvalSpec {
   int episodes = 100;
   std::uint64_t seed_base = 0;
   std::vector<std::string> overrides;
+  std::vector<SourceLocation> override_wheres;
 };
 
 struct SweepSpec {

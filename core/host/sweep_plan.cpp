@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mthrl/config/composer.hpp"
+#include "mthrl/config/error.hpp"
 #include "mthrl/config/resolved.hpp"
 #include "mthrl/config/schema.hpp"
 #include "mthrl/hash/fnv1a.hpp"
@@ -14,7 +15,21 @@
 namespace mthrl::host {
 namespace {
 
-std::string identity(const Registry& registry, const PlannedRun& run, const SweepEvalSpec& eval) {
+// An error of the k-th (1-based) override, "--set:k:column", at the place of the sweep file
+// where that override is written: the run's own, then runner.seed, then the test's.
+ConfigError in_sweep_file(const ConfigError& e, const PlannedRun& run, const SweepEvalSpec& eval) {
+  std::vector<SourceLocation> wheres = run.spec.override_wheres;
+  wheres.push_back(run.spec.seed_where);
+  wheres.insert(wheres.end(), eval.override_wheres.begin(), eval.override_wheres.end());
+  const int k = e.where().line;
+  if (e.where().file != "--set" || k < 1 || k > static_cast<int>(wheres.size())) return e;
+  return ConfigError(
+      wheres[static_cast<std::size_t>(k - 1)], e.key_path(),
+      fmt::format("{} (in the run {}, seed {})", e.message(), run.spec.method, run.spec.seed));
+}
+
+std::string checked_identity(const Registry& registry, const PlannedRun& run,
+                             const SweepEvalSpec& eval) {
   const PreparedRun prepared = prepare_run(registry, run.spec.config, run.train_overrides);
   // The test's overrides are checked against the same config, as `mthrl eval` will apply them.
   std::vector<std::string> tested = run.train_overrides;
@@ -25,6 +40,14 @@ std::string identity(const Registry& registry, const PlannedRun& run, const Swee
   hash = hash::fnv1a(fmt::format("\neval: {} {}", eval.episodes, eval.seed_base), hash);
   for (const std::string& assignment : eval.overrides) hash = hash::fnv1a("\n" + assignment, hash);
   return fmt::format("{}-s{}-{:016x}", run.spec.method, run.spec.seed, hash);
+}
+
+std::string identity(const Registry& registry, const PlannedRun& run, const SweepEvalSpec& eval) {
+  try {
+    return checked_identity(registry, run, eval);
+  } catch (const ConfigError& e) {
+    throw in_sweep_file(e, run, eval);
+  }
 }
 
 }  // namespace
