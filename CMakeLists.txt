@@ -24,6 +24,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(CLI11 REQUIRED)
+# Optional: the Open MPI backend of `mthrl sweep` (without it, sweeps run on local workers and as
+# Slurm arrays).
+find_package(MPI COMPONENTS CXX)
 
 include(cmake/MthrlModule.cmake)
 

@@ -58,9 +58,7 @@ add_executable(mthrl host/main.cpp host/cli_eval.cpp host/cli_plugins.cpp host/c
                      host/sweep_workers.cpp host/sweep_aggregate.cpp ${mthrl_build_commit_source})
 add_dependencies(mthrl mthrl_build_commit)
 target_link_libraries(mthrl PRIVATE mthrl::core CLI11::CLI11)
-# The Open MPI backend of `mthrl sweep` (optional: without MPI, sweeps run on local workers and
-# Slurm arrays only).
-find_package(MPI COMPONENTS CXX)
+# The Open MPI backend of `mthrl sweep`, when MPI was found.
 if(MPI_CXX_FOUND)
   target_sources(mthrl PRIVATE host/sweep_mpi.cpp)
   target_link_libraries(mthrl PRIVATE MPI::MPI_CXX)

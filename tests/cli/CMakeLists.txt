@@ -1,11 +1,17 @@
 mthrl_add_test(cli_test SOURCES cli_test.cpp doc_examples_test.cpp)
 # `mthrl train` / `mthrl eval` over the shipped method configs.
 mthrl_add_test(train_eval_test SOURCES train_eval_test.cpp)
-# Both run the real host binary, cli_test against the fixture plugins too.
+# `mthrl sweep`: local workers, Slurm-array verbs and, when MPI was found, mpirun.
+mthrl_add_test(sweep_test SOURCES sweep_test.cpp)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(sweep_test PRIVATE MTHRL_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+# They run the real host binary, cli_test against the fixture plugins too.
 add_dependencies(cli_test mthrl mthrl_fixtures)
 add_dependencies(train_eval_test mthrl)
+add_dependencies(sweep_test mthrl)
 # The suites over every shipped plugin and config are skipped in builds of a subset of plugins.
-foreach(suite cli_test train_eval_test)
+foreach(suite cli_test train_eval_test sweep_test)
   if(MTHRL_ONLY_PLUGINS)
     target_compile_definitions(${suite} PRIVATE MTHRL_ALL_PLUGINS=0)
   else()

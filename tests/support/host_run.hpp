@@ -35,10 +35,13 @@ inline std::string shell_quote(const std::string& arg) {
 }
 
 // Runs `mthrl ARGS...` without MTHRL_PLUGIN_PATH, so that only the build's plugins (or the
-// --plugin-dir arguments) are found.
-inline HostRun run_host(const std::vector<std::string>& args) {
+// --plugin-dir arguments) are found; started by `launcher` when one is given (mpirun -n 2).
+inline HostRun run_host(const std::vector<std::string>& args,
+                        const std::vector<std::string>& launcher = {}) {
   auto dir = scratch_dir("host-output");
-  std::string command = "env -u MTHRL_PLUGIN_PATH " + shell_quote(host_binary().string());
+  std::string command = "env -u MTHRL_PLUGIN_PATH";
+  for (const auto& arg : launcher) command += " " + shell_quote(arg);
+  command += " " + shell_quote(host_binary().string());
   for (const auto& arg : args) command += " " + shell_quote(arg);
   command += fmt::format(" >{} 2>{}", shell_quote((dir / "out").string()),
                          shell_quote((dir / "err").string()));
