@@ -65,8 +65,9 @@ AggregateReport aggregate_sweep(const SweepPlan& plan) {
     const metrics::PooledSummary summary = metrics::pool_seeds(m.per_seed);
     pooled.add(m.method, summary.pooled);
     seed_means.add(m.method, summary.seed_means);
-    counts.push_back(fmt::format("{} (seeds {}: {} test episodes)", m.method,
-                                 fmt::join(m.seeds, ", "), summary.pooled.count()));
+    counts.push_back(fmt::format("{} (seed{} {}: {} test episodes)", m.method,
+                                 m.seeds.size() > 1 ? "s" : "", fmt::join(m.seeds, ", "),
+                                 summary.pooled.count()));
   }
   report.markdown = fmt::format(
       "# Sweep results\n\nTable II: mean(std) over the pooled test episodes of all seeds.\n\n{}\n"

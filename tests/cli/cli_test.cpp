@@ -176,6 +176,7 @@ TEST(Configs, EveryShippedConfigValidates) {
   for (const auto& entry : std::filesystem::recursive_directory_iterator(
            std::filesystem::path(MTHRL_SOURCE_DIR) / "configs")) {
     if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().parent_path().filename() == "sweeps") continue;  // sweep files: below
     auto resolved = testing::scratch_dir() / "resolved.yaml";
     HostRun run = run_host({"validate", entry.path().string(), "--resolved", resolved.string()});
     EXPECT_EQ(run.status, 0) << entry.path() << ": " << run.err;
@@ -184,6 +185,25 @@ TEST(Configs, EveryShippedConfigValidates) {
     ++checked;
   }
   EXPECT_GE(checked, 3);
+}
+
+// Every shipped sweep file plans: each of its runs validates (`mthrl sweep --list` runs nothing).
+TEST(Configs, EveryShippedSweepFilePlans) {
+  if (!kAllPlugins) GTEST_SKIP() << kNeedsAllPlugins;
+  const std::filesystem::path configs = std::filesystem::path(MTHRL_SOURCE_DIR) / "configs";
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(configs / "sweeps")) {
+    // table2.yaml names configs/mthrl_hs.yaml, which arrives with the safety module.
+    if (entry.path().filename() == "table2.yaml" &&
+        !std::filesystem::exists(configs / "mthrl_hs.yaml"))
+      continue;
+    const auto out = testing::scratch_dir() / "sweep";
+    HostRun run = run_host({"sweep", entry.path().string(), "--list", "--out", out.string()});
+    EXPECT_EQ(run.status, 0) << entry.path() << ": " << run.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
 }
 
 // Each bundled plugin's README names every key the plugin declares, so the documented keys stay

@@ -8,8 +8,8 @@
 // Where it lives: a first line `# file: configs/NAME.yaml` says where the example belongs,
 // relative to the repository root, and its `include:` paths are relative to that place, as in
 // the checkout. Without it the block is placed at configs/doc_example.yaml. Each block is written
-// there in a scratch copy of configs/ and checked with `mthrl validate`; a failure names the
-// Markdown file and line.
+// there in a scratch copy of configs/ and checked with `mthrl validate` (a sweep file, placed in
+// configs/sweeps/, with `mthrl sweep FILE --list`); a failure names the Markdown file and line.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -85,7 +85,11 @@ std::vector<fs::path> markdown_files(const fs::path& root) {
 testing::HostRun validate_block(const YamlBlock& block, const fs::path& root,
                                 const std::string& where) {
   const fs::path written = testing::write_file(root / block.target, block.text);
-  testing::HostRun run = run_host({"validate", written.string()});
+  // A sweep file is checked by planning it: every run validates, nothing runs.
+  testing::HostRun run =
+      fs::path(block.target).parent_path() == "configs/sweeps"
+          ? run_host({"sweep", written.string(), "--list", "--out", (root / "sweep").string()})
+          : run_host({"validate", written.string()});
   const std::string prefix = written.string() + ":";
   const std::size_t at = run.err.find(prefix);
   if (at != std::string::npos) {

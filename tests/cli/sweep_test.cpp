@@ -237,6 +237,32 @@ TEST(Sweep, AKilledSweepFinishesOnARerunWithoutRedoingFinishedRuns) {
   EXPECT_THAT(read_file(out / "aggregate.md"), HasSubstr("Runs: 3 of 3 complete"));
 }
 
+TEST(Sweep, AFailedRunIsReportedWithItsErrorAndDoesNotStopTheOthers) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const fs::path file = sweep_file(small_sweep());
+  const fs::path out = testing::scratch_dir("out") / "sweep";
+  const std::string listed = lines(sweep(file, out, {"--list"}).out).at(1);  // "1\t<id>\tpending"
+  const std::string id = listed.substr(2, listed.rfind('\t') - 2);
+  ASSERT_THAT(id, StartsWith("mthrl_h-s1-"));
+  // A directory where the run's log belongs: the run cannot start.
+  testing::write_file(out / "logs" / (id + ".log") / "obstacle", "");
+  const HostRun run = sweep(file, out, {"--workers", "2"});
+  EXPECT_EQ(run.status, 1);
+  EXPECT_THAT(run.err, HasSubstr("sweep: " + id + " failed: "));
+  EXPECT_THAT(run.err, HasSubstr("mthrl: error: 1 of 4 runs are missing from the aggregate"));
+  EXPECT_THAT(run.err, HasSubstr("sweep: 3/4 runs done, 0 running, 1 failed"));
+  const std::string table = read_file(out / "aggregate.md");
+  EXPECT_THAT(table, HasSubstr("Runs: 3 of 4 complete: mthrl_h (seed 0: 2 test episodes); ppo "
+                               "(seeds 0, 1: 4 test episodes)."));
+  EXPECT_THAT(table, HasSubstr("Missing runs:\n- " + id + ": "));
+
+  fs::remove_all(out / "logs" / (id + ".log"));
+  const HostRun rerun = sweep(file, out, {"--workers", "2"});
+  EXPECT_EQ(rerun.status, 0) << rerun.err;
+  EXPECT_THAT(rerun.err, StartsWith("sweep: 3/4 runs done, 0 running, 0 failed"));
+  EXPECT_THAT(read_file(out / "aggregate.md"), HasSubstr("Runs: 4 of 4 complete"));
+}
+
 TEST(Sweep, AChangedConfigGetsNewRunsAndIsNeverMixedWithTheOld) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path out = testing::scratch_dir("out") / "sweep";
