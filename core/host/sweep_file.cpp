@@ -102,7 +102,8 @@ struct Overrides {
 Overrides overrides(const ConfigNode* node, const std::string& path) {
   Overrides out;
   if (node == nullptr) return out;
-  for (const ConfigNode& item : list(*node, path)) {
+  expect(node->is_sequence(), *node, path, "a list");
+  for (const ConfigNode& item : node->items()) {
     const std::string& assignment = text(item, path);
     if (assignment.starts_with("runner.seed=")) {
       throw ConfigError(item.where(), path, "runner.seed is the sweep's seeds axis, not a --set");
