@@ -23,15 +23,13 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::HostRun;
+using testing::lines;
 using testing::read_file;
 using testing::run_host;
+using testing::shipped_config;
 using ::testing::StartsWith;
 
 constexpr bool kAllPlugins = MTHRL_ALL_PLUGINS;
-
-std::string config(const std::string& name) {
-  return (fs::path(MTHRL_SOURCE_DIR) / "configs" / (name + ".yaml")).string();
-}
 
 // 2 methods x 2 seeds, each trained for 2 episodes of at most 10 s and tested on 2.
 std::string small_sweep(int episodes = 2) {
@@ -39,7 +37,7 @@ std::string small_sweep(int episodes = 2) {
       "configs: [{}, {}]\nseeds: [0, 1]\n"
       "set: [runner.episodes={}, runner.eval_every=0, env.duration=10]\n"
       "eval: {{episodes: 2, set: [env.duration=10]}}\n",
-      config("mthrl_h"), config("ppo"), episodes);
+      shipped_config("mthrl_h"), shipped_config("ppo"), episodes);
 }
 
 fs::path sweep_file(const std::string& text) {
@@ -53,13 +51,6 @@ HostRun sweep(const fs::path& file, const fs::path& out, std::vector<std::string
   return run_host(args, launcher);
 }
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
 // The directories under out/runs/, by name.
 std::vector<std::string> run_dirs(const fs::path& out) {
   std::vector<std::string> names;
@@ -71,7 +62,7 @@ std::vector<std::string> run_dirs(const fs::path& out) {
 }
 
 TEST(Sweep, AnUnknownKeyIsRefusedOnOneLineBeforeAnyRun) {
-  const fs::path file = sweep_file("configs: [" + config("ppo") + "]\nseedz: [0]\n");
+  const fs::path file = sweep_file("configs: [" + shipped_config("ppo") + "]\nseedz: [0]\n");
   const fs::path out = testing::scratch_dir("out") / "sweep";
   const HostRun run = sweep(file, out);
   EXPECT_EQ(run.status, 2);
@@ -82,8 +73,9 @@ TEST(Sweep, AnUnknownKeyIsRefusedOnOneLineBeforeAnyRun) {
 
 TEST(Sweep, AnOverrideThatFailsValidationIsRefusedAtItsPlaceBeforeAnyRun) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const fs::path file = sweep_file("configs: [" + config("mthrl_h") + ", " + config("ppo") +
-                                   "]\nseeds: [0]\nset: [runner.episodes=1, runner.n_max=0]\n");
+  const fs::path file =
+      sweep_file("configs: [" + shipped_config("mthrl_h") + ", " + shipped_config("ppo") +
+                 "]\nseeds: [0]\nset: [runner.episodes=1, runner.n_max=0]\n");
   const fs::path out = testing::scratch_dir("out") / "sweep";
   const HostRun run = sweep(file, out);
   EXPECT_EQ(run.status, 2);
@@ -91,9 +83,9 @@ TEST(Sweep, AnOverrideThatFailsValidationIsRefusedAtItsPlaceBeforeAnyRun) {
                          ":3:26: runner.n_max: must be >= 1, got 0 (in the run mthrl_h, seed 0)\n");
   EXPECT_FALSE(fs::exists(out));
 
-  const HostRun eval = sweep(
-      sweep_file("configs: [" + config("ppo") + "]\nseeds: [0]\neval: {set: [env.lanez=3]}\n"),
-      out);
+  const HostRun eval = sweep(sweep_file("configs: [" + shipped_config("ppo") +
+                                        "]\nseeds: [0]\neval: {set: [env.lanez=3]}\n"),
+                             out);
   EXPECT_EQ(eval.status, 2);
   EXPECT_THAT(eval.err, HasSubstr(":3:14: env.lanez: unknown key for env plugin 'highway'; did "
                                   "you mean 'lanes'?"));
@@ -194,9 +186,9 @@ TEST(Sweep, AKilledSweepFinishesOnARerunWithoutRedoingFinishedRuns) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path file =
       sweep_file(fmt::format("configs: [{}]\nseeds: [0, 1, 2]\n"
-                             "set: [runner.episodes=6, runner.eval_every=0, env.duration=20]\n"
+                             "set: [runner.episodes=100, runner.eval_every=0, env.duration=20]\n"
                              "eval: {{episodes: 2, set: [env.duration=10]}}\n",
-                             config("ppo")));
+                             shipped_config("mthrl_h")));
   const fs::path out = testing::scratch_dir("out") / "sweep";
   const pid_t pid = start_host({"sweep", file.string(), "--out", out.string(), "--workers", "1"},
                                testing::scratch_dir("log") / "log");
@@ -266,7 +258,7 @@ TEST(Sweep, AFailedRunIsReportedWithItsErrorAndDoesNotStopTheOthers) {
 TEST(Sweep, AChangedConfigGetsNewRunsAndIsNeverMixedWithTheOld) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path out = testing::scratch_dir("out") / "sweep";
-  const std::string base = "configs: [" + config("ppo") + "]\nseeds: [0]\n";
+  const std::string base = "configs: [" + shipped_config("ppo") + "]\nseeds: [0]\n";
   const std::string eval = "eval: {episodes: 1, set: [env.duration=10]}\n";
   ASSERT_EQ(
       sweep(sweep_file(base + "set: [runner.episodes=1, env.duration=10]\n" + eval), out).status,

@@ -15,15 +15,13 @@ namespace {
 
 using ::testing::HasSubstr;
 using testing::HostRun;
+using testing::lines;
 using testing::read;
 using testing::run_host;
+using testing::shipped_config;
 using ::testing::StartsWith;
 
 constexpr bool kAllPlugins = MTHRL_ALL_PLUGINS;
-
-std::string config(const std::string& name) {
-  return (std::filesystem::path(MTHRL_SOURCE_DIR) / "configs" / (name + ".yaml")).string();
-}
 
 // A bounded run: 2 episodes of at most 20 s, one validation of one episode after each.
 const std::vector<std::string> kShort = {
@@ -32,17 +30,10 @@ const std::vector<std::string> kShort = {
 
 HostRun train(const std::string& method, const std::filesystem::path& dir,
               std::vector<std::string> extra = {}) {
-  std::vector<std::string> args = {"train", config(method), "--run-dir", dir.string()};
+  std::vector<std::string> args = {"train", shipped_config(method), "--run-dir", dir.string()};
   args.insert(args.end(), kShort.begin(), kShort.end());
   args.insert(args.end(), extra.begin(), extra.end());
   return run_host(args);
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
 }
 
 constexpr const char* kMetricColumns =
@@ -105,7 +96,7 @@ TEST(Eval, StepsRecordWhatTheSafetyModuleDid) {
 TEST(Eval, ARuleConfigEvaluatesWithoutTraining) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const std::filesystem::path out = testing::scratch_dir("test") / "out";
-  const HostRun eval = run_host({"eval", config("idm_stanley"), "--episodes", "2", "--out",
+  const HostRun eval = run_host({"eval", shipped_config("idm_stanley"), "--episodes", "2", "--out",
                                  out.string(), "--set", "env.duration=20"});
   ASSERT_EQ(eval.status, 0) << eval.err;
   EXPECT_THAT(eval.out, HasSubstr("| idm_stanley |"));
@@ -124,7 +115,7 @@ void expect_refused(const HostRun& run, const std::string& message,
 TEST(Eval, RefusesALearningConfigWithoutARun) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const std::filesystem::path out = testing::scratch_dir("test") / "out";
-  expect_refused(run_host({"eval", config("mthrl_h"), "--out", out.string()}),
+  expect_refused(run_host({"eval", shipped_config("mthrl_h"), "--out", out.string()}),
                  "its policies learn; train it first", out);
 }
 

@@ -68,7 +68,8 @@ TEST(EpisodeLogTest, WritingIntoAMissingDirectoryNamesThePath) {
 TEST(EpisodeLogTest, ReadsBackWhatItWroteExactly) {
   EpisodeLog log;
   log.add(0, 1000, kEpisode);
-  log.add(1, 18446744073709551615u, {.tr = -1.0 / 3, .cdd = 1e-300, .steps = 1, .time_s = 0.1});
+  log.add(1, 18446744073709551615u,
+          {.tr = -1.0 / 3, .cdd = 1e-300, .steps = 1, .time_s = 0.1, .safety_stops = 2});
   const std::filesystem::path path = testing::scratch_dir() / "episodes.csv";
   log.write_csv(path);
   const EpisodeLog back = EpisodeLog::read_csv(path);
@@ -80,8 +81,7 @@ TEST(EpisodeLogTest, ReadsBackWhatItWroteExactly) {
 }
 
 TEST(EpisodeLogTest, ReadingAMalformedLogNamesTheLine) {
-  const std::string header =
-      "episode,seed,TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s\n";
+  const std::string header = "episode,seed," + csv_columns() + "\n";
   const auto error = [](const std::string& text) {
     try {
       EpisodeLog::parse_csv(text, "e.csv");
@@ -92,8 +92,9 @@ TEST(EpisodeLogTest, ReadingAMalformedLogNamesTheLine) {
   };
   EXPECT_EQ(error(""), "e.csv: empty, not an episodes.csv");
   EXPECT_EQ(error("episode,seed,TR\n"), "e.csv:1: not the header of episodes.csv");
-  EXPECT_EQ(error(header + "0,1,2\n"), "e.csv:2: 3 fields, expected 15");
-  EXPECT_EQ(error(header + "0,1,x,0,0,0,0,0,0,0,0,0,0,1,0.1\n"), "e.csv:2: not a row of numbers");
+  EXPECT_EQ(error(header + "0,1,2\n"), "e.csv:2: 3 fields, expected 19");
+  EXPECT_EQ(error(header + "0,1,x,0,0,0,0,0,0,0,0,0,0,1,0.1,0,0,0,0\n"),
+            "e.csv:2: not a row of numbers");
   EXPECT_EQ(EpisodeLog::parse_csv(header, "e.csv").rows().size(), 0u);
 }
 

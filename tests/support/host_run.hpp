@@ -34,6 +34,19 @@ inline std::string shell_quote(const std::string& arg) {
   return quoted + "'";
 }
 
+// The path of configs/NAME.yaml in the source tree.
+inline std::string shipped_config(const std::string& name) {
+  return (std::filesystem::path(MTHRL_SOURCE_DIR) / "configs" / (name + ".yaml")).string();
+}
+
+// The lines of a text (an output, a CSV file), without their line breaks.
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
 // Runs `mthrl ARGS...` without MTHRL_PLUGIN_PATH, so that only the build's plugins (or the
 // --plugin-dir arguments) are found; started by `launcher` when one is given (mpirun -n 2).
 inline HostRun run_host(const std::vector<std::string>& args,

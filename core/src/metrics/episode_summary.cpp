@@ -44,87 +44,62 @@ std::string_view csv_name(Metric m) {
   return "?";
 }
 
-double EpisodeSummary::value(Metric m) const {
+namespace {
+
+// The member of column m, for every column but kSteps (the one integer column): nullptr there.
+template <class Summary>
+auto* real_member(Summary& s, Metric m) {
   switch (m) {
     case Metric::kTR:
-      return tr;
+      return &s.tr;
     case Metric::kDS:
-      return ds;
+      return &s.ds;
     case Metric::kTLC:
-      return tlc;
+      return &s.tlc;
     case Metric::kAS:
-      return as;
+      return &s.as;
     case Metric::kAA:
-      return aa;
+      return &s.aa;
     case Metric::kCDD:
-      return cdd;
+      return &s.cdd;
     case Metric::kCRStep:
-      return cr_step;
+      return &s.cr_step;
     case Metric::kCREpisode:
-      return cr_episode;
+      return &s.cr_episode;
     case Metric::kTTCC:
-      return ttc_c;
+      return &s.ttc_c;
     case Metric::kTTCT:
-      return ttc_t;
+      return &s.ttc_t;
     case Metric::kTRTrain:
-      return tr_train;
-    case Metric::kSteps:
-      return static_cast<double>(steps);
+      return &s.tr_train;
     case Metric::kTimeS:
-      return time_s;
+      return &s.time_s;
     case Metric::kKLow:
-      return k_low;
+      return &s.k_low;
     case Metric::kHighCorrected:
-      return high_corrected;
+      return &s.high_corrected;
     case Metric::kLowCorrected:
-      return low_corrected;
+      return &s.low_corrected;
     case Metric::kSafetyStops:
-      return safety_stops;
+      return &s.safety_stops;
+    case Metric::kSteps:
+      break;
   }
-  return 0;
+  return static_cast<decltype(&s.tr)>(nullptr);
+}
+
+}  // namespace
+
+double EpisodeSummary::value(Metric m) const {
+  if (m == Metric::kSteps) return static_cast<double>(steps);
+  return *real_member(*this, m);
 }
 
 void EpisodeSummary::set(Metric m, double v) {
-  switch (m) {
-    case Metric::kTR:
-      tr = v;
-      return;
-    case Metric::kDS:
-      ds = v;
-      return;
-    case Metric::kTLC:
-      tlc = v;
-      return;
-    case Metric::kAS:
-      as = v;
-      return;
-    case Metric::kAA:
-      aa = v;
-      return;
-    case Metric::kCDD:
-      cdd = v;
-      return;
-    case Metric::kCRStep:
-      cr_step = v;
-      return;
-    case Metric::kCREpisode:
-      cr_episode = v;
-      return;
-    case Metric::kTTCC:
-      ttc_c = v;
-      return;
-    case Metric::kTTCT:
-      ttc_t = v;
-      return;
-    case Metric::kTRTrain:
-      tr_train = v;
-      return;
-    case Metric::kSteps:
-      steps = std::llround(v);
-      return;
-    case Metric::kTimeS:
-      time_s = v;
-      return;
+  if (m == Metric::kSteps) {
+    steps = std::llround(v);
+  } else {
+    *real_member(*this, m) = v;
   }
 }
 
