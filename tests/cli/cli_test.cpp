@@ -193,17 +193,13 @@ TEST(Configs, EveryShippedSweepFilePlans) {
   const std::filesystem::path configs = std::filesystem::path(MTHRL_SOURCE_DIR) / "configs";
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(configs / "sweeps")) {
-    // table2.yaml names configs/mthrl_hs.yaml, which arrives with the safety module.
-    if (entry.path().filename() == "table2.yaml" &&
-        !std::filesystem::exists(configs / "mthrl_hs.yaml"))
-      continue;
     const auto out = testing::scratch_dir() / "sweep";
     HostRun run = run_host({"sweep", entry.path().string(), "--list", "--out", out.string()});
     EXPECT_EQ(run.status, 0) << entry.path() << ": " << run.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << entry.path();
     ++checked;
   }
-  EXPECT_GE(checked, 1);
+  EXPECT_GE(checked, 2);  // table2.yaml, smoke.yaml
 }
 
 // Each bundled plugin's README names every key the plugin declares, so the documented keys stay
