@@ -34,11 +34,27 @@ inline std::string shell_quote(const std::string& arg) {
   return quoted + "'";
 }
 
+// The path of configs/NAME.yaml in the source tree.
+inline std::string shipped_config(const std::string& name) {
+  return (std::filesystem::path(MTHRL_SOURCE_DIR) / "configs" / (name + ".yaml")).string();
+}
+
+// The lines of a text (an output, a CSV file), without their line breaks.
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
 // Runs `mthrl ARGS...` without MTHRL_PLUGIN_PATH, so that only the build's plugins (or the
-// --plugin-dir arguments) are found.
-inline HostRun run_host(const std::vector<std::string>& args) {
+// --plugin-dir arguments) are found; started by `launcher` when one is given (mpirun -n 2).
+inline HostRun run_host(const std::vector<std::string>& args,
+                        const std::vector<std::string>& launcher = {}) {
   auto dir = scratch_dir("host-output");
-  std::string command = "env -u MTHRL_PLUGIN_PATH " + shell_quote(host_binary().string());
+  std::string command = "env -u MTHRL_PLUGIN_PATH";
+  for (const auto& arg : launcher) command += " " + shell_quote(arg);
+  command += " " + shell_quote(host_binary().string());
   for (const auto& arg : args) command += " " + shell_quote(arg);
   command += fmt::format(" >{} 2>{}", shell_quote((dir / "out").string()),
                          shell_quote((dir / "err").string()));
