@@ -1,8 +1,10 @@
-// `mthrl eval RUN_DIR|CONFIG [--episodes 100] [--set KEY=VALUE]... [--out DIR] [--seed-base N]`:
+// `mthrl eval RUN_DIR|CONFIG [--episodes 100] [--set KEY=VALUE]... [--out DIR] [--seed-base N]
+//  [--record N]`:
 // the paper's test protocol. Greedy episodes of at most 100 s at V/C 0.3 on the fixed block of
 // test seeds base, base + 1, ... (Runner::test_seed), never seen in training or validation; a
 // Markdown table laid out like Table II on stdout; episodes.csv, steps.csv and
-// table.{md,csv,tex} in DIR (default RUN_DIR/test, or runs/<config>-<time>/test for a config).
+// table.{md,csv,tex} in DIR (default RUN_DIR/test, or runs/<config>-<time>/test for a config);
+// with --record N, the first N episodes as traces in DIR/traces/episode_<k>.json.
 // A config is evaluated as it is, so only one whose policies learn nothing (IDM + Stanley) makes
 // sense without a run directory.
 
@@ -13,6 +15,7 @@
 #include "mthrl/metrics/result_table.hpp"
 #include "mthrl/metrics/step_log.hpp"
 #include "mthrl/runner/training.hpp"
+#include "mthrl/trace/trace_recorder.hpp"
 #include "run_setup.hpp"
 #include "verbs.hpp"
 
@@ -25,6 +28,7 @@ struct EvalArgs {
   std::vector<std::string> overrides;
   std::string out;
   std::uint64_t seed_base = 0;
+  int record = 0;
 };
 
 // The test protocol (the paper's Sec. V): episodes of at most 100 s at V/C 0.3, applied to the
@@ -65,6 +69,7 @@ int eval_verb(const Registry& registry, const EvalArgs& args) {
         target.string(), target.string()));
   }
   if (args.episodes < 1) throw std::invalid_argument("--episodes must be at least 1");
+  if (args.record < 0) throw std::invalid_argument("--record must be at least 0");
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < args.episodes; ++k)
     seeds.push_back(runner::Runner::test_seed(args.seed_base, k));
@@ -73,12 +78,23 @@ int eval_verb(const Registry& registry, const EvalArgs& args) {
                                         : (run_dir ? target : default_run_dir(target)) / "test";
 
   metrics::StepLog steps;
+  trace::TraceRecorder recorder;
   std::int64_t episode = 0;
-  run.runner->set_step_sink([&](const metrics::StepSample& s) { steps.add(episode, s); });
+  const DrivingScene& scene = run.runner->hierarchy().env->scene();
+  run.runner->set_step_sink([&](const metrics::StepSample& s) {
+    steps.add(episode, s);
+    if (episode >= args.record) return;
+    if (s.step == 0) recorder.begin(scene, seeds[static_cast<std::size_t>(episode)]);
+    recorder.add_step(scene, run.runner->current_guidance(), s);
+  });
   metrics::EpisodeLog log;
+  if (args.record > 0) std::filesystem::create_directories(out / "traces");
   for (std::uint64_t seed : seeds) {
     const runner::EpisodeResult r = run.runner->run_episode(seed, ActMode::kGreedy);
     log.add(episode, seed, r.metrics);
+    if (episode < args.record) {
+      recorder.write(out / "traces" / fmt::format("episode_{}.json", episode), scene, r.metrics);
+    }
     ++episode;
   }
   metrics::ResultTable table;
@@ -105,6 +121,9 @@ Handler add_eval_verb(CLI::App& app, HostContext& context) {
   verb->add_option("--out", args->out, "Output directory (default RUN_DIR/test)")->type_name("DIR");
   verb->add_option("--seed-base", args->seed_base,
                    "First test seed (default 0): move the block for a check on unseen seeds")
+      ->type_name("N");
+  verb->add_option("--record", args->record,
+                   "Save the first N episodes as traces in DIR/traces (default 0)")
       ->type_name("N");
   return [&context, args] { return eval_verb(context.registry, *args); };
 }

@@ -109,6 +109,11 @@ class MTHRL_API Runner {
 
   // Where each step's metrics sample goes (eval's steps.csv); empty: nowhere.
   void set_step_sink(metrics::EpisodeMetrics::StepSink sink);
+  // The guidance being driven (G_u, up to date with the env's scene after the last step), as a
+  // step sink sees it; null for a method without a high level.
+  const MotionGuidance* current_guidance() const {
+    return hierarchy_.high ? &guidance_ : nullptr;
+  }
 
   // The learned state of the policies (high.state, low.state in `dir`; only learners write),
   // atomically. load_model() throws std::runtime_error naming the file when one is missing or
