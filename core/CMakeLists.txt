@@ -26,16 +26,18 @@ set(MTHRL_GUIDANCE_SOURCES "")
 set(MTHRL_RL_SOURCES "")
 set(MTHRL_RUNNER_SOURCES "")
 set(MTHRL_METRICS_SOURCES "")
+set(MTHRL_HIGHD_SOURCES "")
 include(src/nn/sources.cmake OPTIONAL)
 include(src/driving/sources.cmake OPTIONAL)
 include(src/guidance/sources.cmake OPTIONAL)
 include(src/rl/sources.cmake OPTIONAL)
 include(src/runner/sources.cmake OPTIONAL)
 include(src/metrics/sources.cmake OPTIONAL)
+include(src/highd/sources.cmake OPTIONAL)
 
 add_library(mthrl_core SHARED ${core_sources} ${MTHRL_NN_SOURCES} ${MTHRL_DRIVING_SOURCES}
                               ${MTHRL_GUIDANCE_SOURCES} ${MTHRL_RL_SOURCES} ${MTHRL_RUNNER_SOURCES}
-                              ${MTHRL_METRICS_SOURCES})
+                              ${MTHRL_METRICS_SOURCES} ${MTHRL_HIGHD_SOURCES})
 add_library(mthrl::core ALIAS mthrl_core)
 target_include_directories(mthrl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mthrl_core PUBLIC mthrl_flags Eigen3::Eigen Boost::headers fmt::fmt

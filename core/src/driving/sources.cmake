@@ -2,4 +2,5 @@
 # kinematic bicycle, Stanley path tracking, and the controllers fed from a DrivingScene).
 list(APPEND MTHRL_DRIVING_SOURCES src/driving/math.cpp src/driving/idm.cpp
      src/driving/lane_follower.cpp src/driving/bicycle.cpp src/driving/stanley.cpp
-     src/driving/scene_controllers.cpp)
+     src/driving/scene_controllers.cpp src/driving/paper_observation.cpp
+     src/driving/paper_reward.cpp)

@@ -3,7 +3,7 @@
 add_library(highway_sim OBJECT
   env_config.cpp environment.cpp env_state.cpp highway_scene.cpp
   road.cpp lane_occupancy.cpp idm_mobil.cpp collisions.cpp simulation.cpp spawn.cpp
-  kinematics_observation.cpp paper_observation.cpp highway_env_reward.cpp paper_reward.cpp)
+  kinematics_observation.cpp highway_env_reward.cpp)
 target_link_libraries(highway_sim PUBLIC mthrl::core)
 target_include_directories(highway_sim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -36,22 +36,6 @@ typename KeyTable<T>::Rule ordered(double T::*low, double T::*high) {
   };
 }
 
-KeyTable<PaperRewardParams> paper_reward_keys() {
-  using O = PaperRewardParams;
-  return {
-      KeySpec::real("violation", &O::violation).doc("paper: weight of the violation flag"),
-      KeySpec::real("target_speed", &O::target_speed).above(0).doc("paper: v* [m/s]"),
-      KeySpec::real("min_speed", &O::min_speed).above(0).doc("paper: v_p [m/s]"),
-      KeySpec::real("efficiency", &O::efficiency).doc("paper: weight of R_e"),
-      KeySpec::real("steering", &O::steering).doc("paper: weight of |steering|"),
-      KeySpec::real("steering_change", &O::steering_change)
-          .doc("paper: weight of |steering change|"),
-      KeySpec::real("acceleration", &O::acceleration).doc("paper: weight of |acceleration|"),
-      KeySpec::real("acceleration_change", &O::acceleration_change)
-          .doc("paper: weight of |acceleration change|"),
-  };
-}
-
 KeyTable<HighwayEnvRewardParams> highway_env_reward_keys() {
   using O = HighwayEnvRewardParams;
   KeyTable<O> t = {
@@ -189,19 +173,11 @@ KeyTable<HighwayConfig> make_highway_keys() {
             "observation", &C::observation,
             {{"paper", ObservationModel::kPaper}, {"kinematics", ObservationModel::kKinematics}})
             .doc("paper: Eq. 19 state (42 values); kinematics: highway-env's 5x5 Kinematics"));
-  t.include(&C::paper_observation,
-            KeyTable<PaperObservationParams>{
-                KeySpec::real("observation_behind", &PaperObservationParams::behind)
-                    .at_least(0)
-                    .doc("paper state range behind [m]"),
-                KeySpec::real("observation_ahead", &PaperObservationParams::ahead)
-                    .above(0)
-                    .doc("paper state range ahead [m]"),
-            });
+  t.include(&C::paper_observation, mthrl::driving::paper_observation_keys());
   t.add(KeySpec::choice("reward.model", &C::reward,
                         {{"paper", RewardModel::kPaper}, {"highway_env", RewardModel::kHighwayEnv}})
             .doc("paper: Eq. 20 without the safety terms; highway_env: highway-v0's reward"));
-  t.include("reward", &C::paper_reward, paper_reward_keys());
+  t.include("reward", &C::paper_reward, mthrl::driving::paper_reward_keys());
   t.include("reward", &C::highway_env_reward, highway_env_reward_keys());
   t.include("paper", &C::paper_traffic, paper_traffic_keys());
   t.include("highway_env", &C::highway_env_traffic, highway_env_traffic_keys());

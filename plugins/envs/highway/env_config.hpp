@@ -8,8 +8,8 @@
 
 #include "highway_env_reward.hpp"
 #include "mthrl/config/key_table.hpp"
-#include "paper_observation.hpp"
-#include "paper_reward.hpp"
+#include "mthrl/driving/paper_observation.hpp"
+#include "mthrl/driving/paper_reward.hpp"
 #include "simulation.hpp"
 #include "spawn.hpp"
 
@@ -32,9 +32,9 @@ struct HighwayConfig {
   double max_steering = 0.52359877559829882;  // pi/6 [rad]
   double max_acceleration = 3.0;              // [m/s^2]
   ObservationModel observation = ObservationModel::kPaper;
-  PaperObservationParams paper_observation;
+  mthrl::driving::PaperObservationParams paper_observation;
   RewardModel reward = RewardModel::kPaper;
-  PaperRewardParams paper_reward;
+  mthrl::driving::PaperRewardParams paper_reward;
   HighwayEnvRewardParams highway_env_reward;
   PaperTraffic paper_traffic;
   HighwayEnvTraffic highway_env_traffic;

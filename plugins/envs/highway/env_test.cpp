@@ -8,10 +8,11 @@
 
 #include "env_config.hpp"
 #include "environment.hpp"
+#include "highway_scene.hpp"
 #include "mthrl/config/error.hpp"
 #include "mthrl/config/schema.hpp"
-#include "paper_observation.hpp"
-#include "paper_reward.hpp"
+#include "mthrl/driving/paper_observation.hpp"
+#include "mthrl/driving/paper_reward.hpp"
 #include "test_scenes.hpp"
 
 namespace highway {
@@ -20,6 +21,7 @@ namespace {
 using testing::highway_config;
 using testing::on_lane;
 using testing::three_lanes;
+using namespace mthrl::driving;  // the paper observation and reward
 
 std::string config_error(const std::string& yaml) {
   try {
@@ -176,7 +178,9 @@ TEST(HighwayPaperObservation, SlotsRangeAndNormalisation) {
              on_lane(road, 0, 330, 20, true),    // rear left, but 170 m behind: absent
              on_lane(road, 2, 421, 18, true),    // rear right, 79 m behind
              on_lane(road, 0, 660, 30, true)});  // front left, exactly 160 m ahead
-  const PaperObservation o = paper_observation(sim, {});
+  HighwayScene scene(sim);
+  scene.refresh(0);
+  const PaperObservation o = paper_observation(scene, {});
   EXPECT_EQ(o[0], 1);
   EXPECT_EQ(o[1], 500);
   EXPECT_EQ(o[2], 4);
@@ -193,7 +197,7 @@ TEST(HighwayPaperObservation, SlotsRangeAndNormalisation) {
   EXPECT_EQ(slot(5)[0], 1);  // rear right
   EXPECT_EQ(slot(5)[1], -79);
   std::vector<float> n(kPaperObservationSize);
-  normalise_paper_observation(o, road, {}, n);
+  normalise_paper_observation(o, scene, road.lane(0).length(), {}, n);
   for (float v : n) {
     EXPECT_GE(v, -1.0f);
     EXPECT_LE(v, 1.0f);

@@ -8,8 +8,8 @@
 #include "highway_env_reward.hpp"
 #include "kinematics_observation.hpp"
 #include "mthrl/driving/math.hpp"
-#include "paper_observation.hpp"
-#include "paper_reward.hpp"
+#include "mthrl/driving/paper_observation.hpp"
+#include "mthrl/driving/paper_reward.hpp"
 #include "spawn.hpp"
 
 namespace highway {
@@ -18,7 +18,7 @@ namespace {
 mthrl::EnvSpec make_spec(const HighwayConfig& c) {
   mthrl::EnvSpec spec;
   spec.observation_size = c.observation == ObservationModel::kPaper
-                              ? kPaperObservationSize
+                              ? mthrl::driving::kPaperObservationSize
                               : kKinematicsRows * kKinematicsFeatures;
   spec.action.low = {-c.max_steering, -c.max_acceleration};
   spec.action.high = {c.max_steering, c.max_acceleration};
@@ -109,20 +109,21 @@ double HighwayEnvironment::reward(const mthrl::driving::BicycleCommand& command)
   if (config_.reward == RewardModel::kHighwayEnv) {
     return highway_env_reward(sim_, config_.highway_env_reward).reward;
   }
-  PaperRewardInput in;
+  mthrl::driving::PaperRewardInput in;
   in.violation = scene_.violation().any();
   in.speed = sim_.vehicle(0).speed;
   in.steering = command.steering;
   in.acceleration = command.acceleration;
   in.last_steering = last_command_.steering;
   in.last_acceleration = last_command_.acceleration;
-  return paper_reward(config_.paper_reward, in);
+  return mthrl::driving::paper_reward(config_.paper_reward, in);
 }
 
 void HighwayEnvironment::observe(std::span<double> out) const {
   check_size(out.size(), spec_.observation_size, "the observation buffer");
   if (config_.observation == ObservationModel::kPaper) {
-    const PaperObservation obs = paper_observation(sim_, config_.paper_observation);
+    const mthrl::driving::PaperObservation obs =
+        mthrl::driving::paper_observation(scene_, config_.paper_observation);
     std::copy(obs.begin(), obs.end(), out.begin());
   } else {
     // The Kinematics observation is defined normalised (float32), as in highway-env.
@@ -134,8 +135,9 @@ void HighwayEnvironment::observe(std::span<double> out) const {
 void HighwayEnvironment::observe_normalised(std::span<float> out) const {
   check_size(out.size(), spec_.observation_size, "the observation buffer");
   if (config_.observation == ObservationModel::kPaper) {
-    normalise_paper_observation(paper_observation(sim_, config_.paper_observation), sim_.road(),
-                                config_.paper_observation, out);
+    mthrl::driving::normalise_paper_observation(
+        mthrl::driving::paper_observation(scene_, config_.paper_observation), scene_,
+        config_.road_length, config_.paper_observation, out);
   } else {
     const KinematicsObservation obs = kinematics_observation(sim_);
     std::copy(obs.begin(), obs.end(), out.begin());

@@ -1,9 +1,9 @@
-#include "paper_reward.hpp"
+#include "mthrl/driving/paper_reward.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace highway {
+namespace mthrl::driving {
 
 double paper_reward(const PaperRewardParams& p, const PaperRewardInput& in) {
   const double safety = p.violation * (in.violation ? 1.0 : 0.0);
@@ -18,4 +18,4 @@ double paper_reward(const PaperRewardParams& p, const PaperRewardInput& in) {
   return safety + efficiency + consistency;
 }
 
-}  // namespace highway
+}  // namespace mthrl::driving
