@@ -166,6 +166,17 @@ Recording parse_recording(std::string_view tracks, std::string_view tracks_meta,
   return r;
 }
 
+Recording read_track_list(const RecordingFiles& files) {
+  const std::string recording_meta = slurp(files.recording_meta);
+  const std::string tracks_meta = slurp(files.tracks_meta);
+  Recording r;
+  CsvCursor meta_cursor(recording_meta, files.recording_meta.string());
+  r.meta = parse_recording_meta(meta_cursor);
+  CsvCursor tracks_meta_cursor(tracks_meta, files.tracks_meta.string());
+  r.tracks = parse_tracks_meta(tracks_meta_cursor, r.meta);
+  return r;
+}
+
 Recording read_recording(const RecordingFiles& files) {
   const std::string recording_meta = slurp(files.recording_meta);
   const std::string tracks_meta = slurp(files.tracks_meta);

@@ -50,6 +50,10 @@ MTHRL_API RecordingFiles recording_files(const std::filesystem::path& dir, int i
 // Loads and validates a recording; RecordingError when a file is missing or malformed.
 MTHRL_API Recording read_recording(const RecordingFiles& files);
 
+// recordingMeta and tracksMeta only (rows left empty), validated as above: what an index of a
+// directory of recordings reads to choose an episode without loading the tracks.
+MTHRL_API Recording read_track_list(const RecordingFiles& files);
+
 // The same from the files' contents; `files` only names them in errors. (The fuzz target's
 // entry point.)
 MTHRL_API Recording parse_recording(std::string_view tracks, std::string_view tracks_meta,

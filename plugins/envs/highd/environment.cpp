@@ -1,0 +1,125 @@
+#include "environment.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mthrl/driving/math.hpp"
+#include "mthrl/driving/paper_observation.hpp"
+#include "mthrl/driving/paper_reward.hpp"
+
+namespace highd {
+namespace {
+
+mthrl::EnvSpec make_spec(const HighdConfig& c) {
+  mthrl::EnvSpec spec;
+  spec.observation_size = mthrl::driving::kPaperObservationSize;
+  spec.action.low = {-c.max_steering, -c.max_acceleration};
+  spec.action.high = {c.max_steering, c.max_acceleration};
+  spec.action_names = {"steering", "acceleration"};
+  spec.control_period = 1.0 / c.policy_frequency;
+  spec.max_episode_time = c.duration;
+  return spec;
+}
+
+void check_size(std::size_t got, std::size_t want, const char* what) {
+  if (got != want) {
+    throw std::invalid_argument(std::string("highd: ") + what + " has size " +
+                                std::to_string(got) + ", expected " + std::to_string(want));
+  }
+}
+
+}  // namespace
+
+HighdEnvironment::HighdEnvironment(const HighdConfig& config)
+    : config_(config),
+      spec_(make_spec(config)),
+      index_(config),
+      max_steps_(
+          static_cast<std::int64_t>(std::ceil(config.duration * config.policy_frequency - 1e-9))) {
+  reset(0);
+}
+
+void HighdEnvironment::reset(std::uint64_t seed) {
+  episode_ = index_.choose(seed);
+  traffic_.emplace(index_.load(episode_.recording), episode_.track, config_);
+  const double limit = traffic_->recording().meta.speed_limit;
+  scene_.reset(&traffic_->frame(), limit > 0 ? limit : config_.speed_limit);
+  ego_shape_ = traffic_->ego_start();
+  ego_ = {ego_shape_.x, ego_shape_.y, ego_shape_.heading, ego_shape_.speed};
+  last_command_ = {};
+  steps_ = 0;
+  time_ = 0;
+  refresh();
+}
+
+void HighdEnvironment::refresh() {
+  mthrl::VehicleState ego = ego_shape_;
+  ego.x = ego_.x, ego.y = ego_.y, ego.heading = ego_.heading, ego.speed = ego_.speed;
+  ego.crashed = false;  // the scene latches collisions
+  if (steps_ > 0) {
+    ego.acceleration = last_command_.acceleration;
+    ego.lateral_acceleration = ego_.speed * mthrl::driving::bicycle_yaw_rate(
+                                                bicycle_, ego_.speed, last_command_.steering);
+  }
+  traffic_->advance(time_, ego, others_);
+  scene_.update(ego, others_, time_);
+}
+
+mthrl::StepResult HighdEnvironment::step(std::span<const double> action) {
+  check_size(action.size(), 2, "the action");
+  for (double a : action) {
+    if (!std::isfinite(a)) {
+      throw std::invalid_argument("highd: the action [" + std::to_string(action[0]) + ", " +
+                                  std::to_string(action[1]) + "] is not finite");
+    }
+  }
+  using mthrl::driving::clip;
+  const mthrl::driving::BicycleCommand command{
+      clip(action[1], -config_.max_acceleration, config_.max_acceleration),
+      clip(action[0], -config_.max_steering, config_.max_steering)};
+  const int frames = config_.simulation_frequency / config_.policy_frequency;
+  const double dt = 1.0 / config_.simulation_frequency;
+  for (int f = 0; f < frames; ++f) {
+    mthrl::driving::BicycleCommand applied = command;  // each frame clips a copy
+    mthrl::driving::clip_command(bicycle_, ego_.speed, scene_.ego().crashed, &applied);
+    mthrl::driving::bicycle_step(bicycle_, applied, dt, &ego_);
+  }
+  ++steps_;
+  time_ = static_cast<double>(steps_) / config_.policy_frequency;
+  const mthrl::driving::BicycleCommand previous = last_command_;  // zero before the first step
+  last_command_ = command;
+  refresh();
+
+  const mthrl::Violation violation = scene_.violation();
+  mthrl::driving::PaperRewardInput in;
+  in.violation = violation.any();
+  in.speed = ego_.speed;
+  in.steering = command.steering;
+  in.acceleration = command.acceleration;
+  in.last_steering = previous.steering;
+  in.last_acceleration = previous.acceleration;
+  mthrl::StepResult result;
+  result.reward = mthrl::driving::paper_reward(config_.reward, in);
+  result.terminated = violation.collision || (config_.terminate_off_road && violation.off_road);
+  result.truncated = steps_ >= max_steps_ || ego_.x >= traffic_->frame().length() ||
+                     time_ >= traffic_->log_duration();
+  result.elapsed_steps = steps_;
+  return result;
+}
+
+void HighdEnvironment::observe(std::span<double> out) const {
+  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  const mthrl::driving::PaperObservation obs =
+      mthrl::driving::paper_observation(scene_, config_.observation);
+  std::copy(obs.begin(), obs.end(), out.begin());
+}
+
+void HighdEnvironment::observe_normalised(std::span<float> out) const {
+  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  mthrl::driving::normalise_paper_observation(
+      mthrl::driving::paper_observation(scene_, config_.observation), scene_,
+      config_.observation_road_length, config_.observation, out);
+}
+
+}  // namespace highd
