@@ -1,9 +1,12 @@
-// `mthrl eval RUN_DIR|CONFIG [--episodes 100] [--set KEY=VALUE]... [--out DIR] [--seed-base N]`:
+// `mthrl eval RUN_DIR|CONFIG [--episodes 100] [--env NAME] [--set KEY=VALUE]... [--out DIR]
+// [--seed-base N]`:
 // the paper's test protocol. Greedy episodes of at most 100 s at V/C 0.3 on the fixed block of
 // test seeds base, base + 1, ... (Runner::test_seed), never seen in training or validation; a
 // Markdown table laid out like Table II on stdout; episodes.csv, steps.csv and
 // table.{md,csv,tex} in DIR (default RUN_DIR/test, or runs/<config>-<time>/test for a config).
-// A config is evaluated as it is, so only one whose policies learn nothing (IDM + Stanley) makes
+// `--env NAME` replaces the env section with that env plugin's defaults before the --set apply
+// (a policy trained on highway evaluated on highD replay: --env highd --set env.path=DIR), and
+// the default output directory becomes RUN_DIR/test-NAME. A config is evaluated as it is, so only one whose policies learn nothing (IDM + Stanley) makes
 // sense without a run directory.
 
 #include <fmt/format.h>
@@ -23,6 +26,7 @@ struct EvalArgs {
   std::string target;
   int episodes = 100;
   std::vector<std::string> overrides;
+  std::string env;  // replaces the env section when set
   std::string out;
   std::uint64_t seed_base = 0;
 };
@@ -51,8 +55,11 @@ int eval_verb(const Registry& registry, const EvalArgs& args) {
   const bool run_dir = std::filesystem::is_directory(target);
   const std::filesystem::path config = run_dir ? target / "config.yaml" : target;
   const std::string method = run_dir ? read_run_method(target) : target.stem().string();
-  PreparedRun run =
-      prepare_run(registry, config, protocol_overrides(registry, config, args.overrides));
+  std::vector<std::string> overrides = args.overrides;
+  if (!args.env.empty()) {
+    overrides.insert(overrides.begin(), fmt::format("env={{plugin: {}}}", args.env));
+  }
+  PreparedRun run = prepare_run(registry, config, protocol_overrides(registry, config, overrides));
   if (run_dir) {
     try {
       run.runner->load_model(target / "model");
@@ -68,9 +75,10 @@ int eval_verb(const Registry& registry, const EvalArgs& args) {
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < args.episodes; ++k)
     seeds.push_back(runner::Runner::test_seed(args.seed_base, k));
+  const std::string test_dir = args.env.empty() ? "test" : "test-" + args.env;
   const std::filesystem::path out = !args.out.empty()
                                         ? std::filesystem::path(args.out)
-                                        : (run_dir ? target : default_run_dir(target)) / "test";
+                                        : (run_dir ? target : default_run_dir(target)) / test_dir;
 
   metrics::StepLog steps;
   std::int64_t episode = 0;
@@ -101,8 +109,11 @@ Handler add_eval_verb(CLI::App& app, HostContext& context) {
   verb->add_option("TARGET", args->target, "A run directory of `mthrl train`, or a config")
       ->required();
   verb->add_option("--episodes", args->episodes, "Test episodes (default 100)");
+  verb->add_option("--env", args->env,
+                   "Evaluate on this env plugin, with its defaults (then --set), e.g. highd")
+      ->type_name("NAME");
   verb->add_option("--set", args->overrides, "Override a key (repeatable)")->type_name("KEY=VALUE");
-  verb->add_option("--out", args->out, "Output directory (default RUN_DIR/test)")->type_name("DIR");
+  verb->add_option("--out", args->out, "Output directory (default RUN_DIR/test, or RUN_DIR/test-NAME with --env)")->type_name("DIR");
   verb->add_option("--seed-base", args->seed_base,
                    "First test seed (default 0): move the block for a check on unseen seeds")
       ->type_name("N");

@@ -20,7 +20,8 @@ Handler add_validate_verb(CLI::App& app, HostContext& context);
 // `mthrl train CONFIG [--set KEY=VALUE]... [--run-dir DIR]`.
 Handler add_train_verb(CLI::App& app, HostContext& context);
 
-// `mthrl eval RUN_DIR|CONFIG [--episodes N] [--set KEY=VALUE]... [--out DIR] [--seed-base N]`.
+// `mthrl eval RUN_DIR|CONFIG [--episodes N] [--env NAME] [--set KEY=VALUE]... [--out DIR]
+// [--seed-base N]`.
 Handler add_eval_verb(CLI::App& app, HostContext& context);
 
 // One subcommand per PluginCommand of the discovered plugins (e.g. `mthrl highway-replay`); the

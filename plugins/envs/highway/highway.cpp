@@ -4,6 +4,7 @@
 
 #include "env_config.hpp"
 #include "environment.hpp"
+#include "export_highd.hpp"
 #include "mthrl/plugin.hpp"
 #include "replay.hpp"
 
@@ -25,6 +26,10 @@ const mthrl::PluginDescriptor& describe() {
                           "replay a highway-env *_init.csv under scripted ContinuousAction "
                           "actions and write the reference trajectory formats",
                           highway::replay_command});
+    d.commands.push_back({"export-highd",
+                          "write episodes of the simulator as a highD-format recording (synthetic "
+                          "data for the highd env)",
+                          highway::export_highd_command});
     return d;
   }();
   return descriptor;

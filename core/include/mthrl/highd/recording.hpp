@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "mthrl/export.hpp"
+
 namespace mthrl::highd {
 
 // How a real-valued column is written: 2 decimals (the format's default), or scientific
@@ -118,6 +120,6 @@ struct Recording {
 };
 
 // "01" for id 1: the two-digit prefix of a recording's file names.
-std::string recording_prefix(int id);
+MTHRL_API std::string recording_prefix(int id);
 
 }  // namespace mthrl::highd
