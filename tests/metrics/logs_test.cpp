@@ -37,9 +37,10 @@ TEST(EpisodeLogTest, OneRowPerEpisodeWithItsEpisodeAndSeed) {
   log.add(1, 18446744073709551615u, {.tr = -1.0 / 3, .steps = 1, .time_s = 0.1});
   EXPECT_EQ(log.csv(),
             "episode,seed,TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,"
-            "time_s\n"
-            "0,1000,84.5,12.25,3,0.0125,0.3,0.1,0.001,1,9,9.5,80,1000,100\n"
-            "1,18446744073709551615,-0.3333333333333333,0,0,0,0,0,0,0,0,0,0,1,0.1\n");
+            "time_s,TR_100s,TLC_100s,collisions_100s\n"
+            "0,1000,84.5,12.25,3,0.0125,0.3,0.1,0.001,1,9,9.5,80,1000,100,84.5,3,1\n"
+            "1,18446744073709551615,-0.3333333333333333,0,0,0,0,0,0,0,0,0,0,1,0.1,"
+            "-333.33333333333326,0,0\n");
   ASSERT_EQ(log.summaries().size(), 2u);
   EXPECT_DOUBLE_EQ(log.summaries()[0].ds, 12.25);
   EXPECT_EQ(log.rows()[1].seed, 18446744073709551615u);

@@ -23,6 +23,17 @@ std::string csv_values(const EpisodeSummary& s) {
   return text;
 }
 
+namespace {
+
+constexpr const char* kPer100sColumns = "TR_100s,TLC_100s,collisions_100s";
+
+std::string per_100s_values(const EpisodeSummary& s) {
+  return detail::exact(s.per_100s(s.tr)) + ',' + detail::exact(s.per_100s(s.tlc)) + ',' +
+         detail::exact(s.per_100s(s.collisions()));
+}
+
+}  // namespace
+
 void EpisodeLog::add(std::int64_t episode, std::uint64_t seed, const EpisodeSummary& summary) {
   rows_.push_back({.episode = episode, .seed = seed, .summary = summary});
 }
@@ -35,10 +46,10 @@ std::vector<EpisodeSummary> EpisodeLog::summaries() const {
 }
 
 std::string EpisodeLog::csv() const {
-  std::string text = "episode,seed," + csv_columns() + '\n';
+  std::string text = "episode,seed," + csv_columns() + ',' + kPer100sColumns + '\n';
   for (const EpisodeRow& r : rows_) {
-    text += std::to_string(r.episode) + ',' + std::to_string(r.seed) + ',' + csv_values(r.summary) +
-            '\n';
+    text += std::to_string(r.episode) + ',' + std::to_string(r.seed) + ',' +
+            csv_values(r.summary) + ',' + per_100s_values(r.summary) + '\n';
   }
   return text;
 }

@@ -62,6 +62,11 @@ struct EpisodeSummary {
 
   // The column `m` as a double (steps converted).
   MTHRL_API double value(Metric m) const;
+  // A sum over the episode per 100 s of its driving (0 for an episode of no time): compares the
+  // sums of episodes of other lengths (highD replay's 15-30 s with the highway env's 100 s).
+  double per_100s(double sum) const { return time_s > 0 ? sum * 100 / time_s : 0; }
+  // Collisions in the episode (CR_step x steps, a count).
+  double collisions() const { return cr_step * static_cast<double>(steps); }
 };
 
 }  // namespace mthrl::metrics
