@@ -6,8 +6,8 @@
 // table.{md,csv,tex} in DIR (default RUN_DIR/test, or runs/<config>-<time>/test for a config).
 // `--env NAME` replaces the env section with that env plugin's defaults before the --set apply
 // (a policy trained on highway evaluated on highD replay: --env highd --set env.path=DIR), and
-// the default output directory becomes RUN_DIR/test-NAME. A config is evaluated as it is, so only one whose policies learn nothing (IDM + Stanley) makes
-// sense without a run directory.
+// the default output directory becomes RUN_DIR/test-NAME. A config is evaluated as it is, so only
+// one whose policies learn nothing (IDM + Stanley) makes sense without a run directory.
 
 #include <fmt/format.h>
 
@@ -113,7 +113,9 @@ Handler add_eval_verb(CLI::App& app, HostContext& context) {
                    "Evaluate on this env plugin, with its defaults (then --set), e.g. highd")
       ->type_name("NAME");
   verb->add_option("--set", args->overrides, "Override a key (repeatable)")->type_name("KEY=VALUE");
-  verb->add_option("--out", args->out, "Output directory (default RUN_DIR/test, or RUN_DIR/test-NAME with --env)")->type_name("DIR");
+  verb->add_option("--out", args->out,
+                   "Output directory (default RUN_DIR/test, or RUN_DIR/test-NAME with --env)")
+      ->type_name("DIR");
   verb->add_option("--seed-base", args->seed_base,
                    "First test seed (default 0): move the block for a check on unseen seeds")
       ->type_name("N");

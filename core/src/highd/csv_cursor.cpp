@@ -94,8 +94,8 @@ void CsvCursor::read(const char* name, std::vector<double>& out) {
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), y);
     if (ec != std::errc() || end != item.data() + item.size() || item.empty() ||
         !std::isfinite(y)) {
-      fail(column_, fmt::format("{}: '{}' is not a list of numbers separated by ';'", name,
-                                shown(cell)));
+      fail(column_,
+           fmt::format("{}: '{}' is not a list of numbers separated by ';'", name, shown(cell)));
     }
     if (!out.empty() && !(y > out.back())) {
       fail(column_, fmt::format("{}: '{}' is not ascending", name, shown(cell)));
@@ -105,8 +105,8 @@ void CsvCursor::read(const char* name, std::vector<double>& out) {
     rest.remove_prefix(semicolon + 1);
   }
   if (out.size() < 2) {
-    fail(column_, fmt::format("{}: '{}' needs at least two markings (one lane)", name,
-                              shown(cell)));
+    fail(column_,
+         fmt::format("{}: '{}' needs at least two markings (one lane)", name, shown(cell)));
   }
 }
 

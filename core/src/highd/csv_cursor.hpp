@@ -51,9 +51,8 @@ template <class T>
 std::vector<std::string> column_names() {
   std::vector<std::string> names;
   T probe{};
-  T::visit(probe, [&](const char* name, auto&, Notation = Notation::kFixed) {
-    names.emplace_back(name);
-  });
+  T::visit(probe,
+           [&](const char* name, auto&, Notation = Notation::kFixed) { names.emplace_back(name); });
   return names;
 }
 

@@ -12,9 +12,9 @@ namespace {
 
 struct Placed {
   std::size_t row;
-  int lane;        // laneId
-  double ahead;    // centre along the direction of travel
-  double length;   // box extent along x
+  int lane;       // laneId
+  double ahead;   // centre along the direction of travel
+  double length;  // box extent along x
   int direction;
 };
 
@@ -59,8 +59,8 @@ void complete_rows(Recording& r, double x_low, double x_high) {
   for (std::size_t k = 0; k < r.tracks.size(); ++k) {
     const TrackMeta& t = r.tracks[k];
     const double sign = t.driving_direction == 1 ? -1.0 : 1.0;
-    for (std::size_t i = r.first_row[k]; i < r.first_row[k] + static_cast<std::size_t>(t.num_frames);
-         ++i) {
+    for (std::size_t i = r.first_row[k];
+         i < r.first_row[k] + static_cast<std::size_t>(t.num_frames); ++i) {
       TrackRow& row = r.rows[i];
       const double cx = row.x + row.width / 2, cy = row.y + row.height / 2;
       row.lane_id = lane_id_at(r.meta, t.driving_direction, cy);
@@ -91,8 +91,8 @@ void complete_rows(Recording& r, double x_low, double x_high) {
       const TrackRow& p = r.rows[r.first_row[static_cast<std::size_t>(pm.id - 1)] +
                                  static_cast<std::size_t>(row.frame - pm.initial_frame)];
       const double sign = self.direction == 1 ? -1.0 : 1.0;
-      const double gap = sign * ((p.x + p.width / 2) - (row.x + row.width / 2)) -
-                         (p.width + row.width) / 2;
+      const double gap =
+          sign * ((p.x + p.width / 2) - (row.x + row.width / 2)) - (p.width + row.width) / 2;
       row.dhw = std::max(0.0, gap);
       row.preceding_x_velocity = p.x_velocity;
       const double speed = std::abs(row.x_velocity), closing = speed - std::abs(p.x_velocity);

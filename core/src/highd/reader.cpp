@@ -55,7 +55,8 @@ RecordingMeta parse_recording_meta(CsvCursor& c) {
   return meta;
 }
 
-std::vector<TrackMeta> parse_tracks_meta(CsvCursor& c, const RecordingMeta& meta) {
+std::vector<TrackMeta> parse_tracks_meta(CsvCursor& c, const RecordingMeta& meta,
+                                         const std::string& meta_file) {
   open_header(c, column_names<TrackMeta>());
   const int last_frame = static_cast<int>(std::lround(meta.duration * meta.frame_rate));
   std::vector<TrackMeta> tracks;
@@ -63,14 +64,14 @@ std::vector<TrackMeta> parse_tracks_meta(CsvCursor& c, const RecordingMeta& meta
     const TrackMeta t = read_row<TrackMeta>(c);
     auto at = [&](const char* name) { return column_of<TrackMeta>(name); };
     const int want = static_cast<int>(tracks.size()) + 1;
-    if (t.id != want) c.fail(at("id"), fmt::format("id {}: expected {} (ids 1..N in order)", t.id, want));
+    if (t.id != want)
+      c.fail(at("id"), fmt::format("id {}: expected {} (ids 1..N in order)", t.id, want));
     if (!(t.width > 0)) c.fail(at("width"), "width must be > 0");
     if (!(t.height > 0)) c.fail(at("height"), "height must be > 0");
     if (t.initial_frame < 1) c.fail(at("initialFrame"), "initialFrame must be >= 1");
     if (t.final_frame < t.initial_frame || t.final_frame > last_frame) {
-      c.fail(at("finalFrame"),
-             fmt::format("finalFrame {} outside [initialFrame {}, last frame {}]", t.final_frame,
-                         t.initial_frame, last_frame));
+      c.fail(at("finalFrame"), fmt::format("finalFrame {} outside [initialFrame {}, last frame {}]",
+                                           t.final_frame, t.initial_frame, last_frame));
     }
     if (t.num_frames != t.final_frame - t.initial_frame + 1) {
       c.fail(at("numFrames"), fmt::format("numFrames {} != finalFrame - initialFrame + 1 = {}",
@@ -85,8 +86,9 @@ std::vector<TrackMeta> parse_tracks_meta(CsvCursor& c, const RecordingMeta& meta
     tracks.push_back(t);
   }
   if (static_cast<int>(tracks.size()) != meta.num_vehicles) {
-    c.fail(0, fmt::format("{} vehicles, but recordingMeta says numVehicles = {}", tracks.size(),
-                          meta.num_vehicles));
+    throw RecordingError(meta_file, 2, column_of<RecordingMeta>("numVehicles"),
+                         fmt::format("numVehicles {}, but {} has {} vehicles", meta.num_vehicles,
+                                     c.file(), tracks.size()));
   }
   return tracks;
 }
@@ -103,8 +105,10 @@ void parse_tracks(CsvCursor& c, Recording& r) {
     r.first_row.push_back(r.rows.size());
     for (int frame = t.initial_frame; frame <= t.final_frame; ++frame) {
       if (!c.next_line()) {
-        c.fail(0, fmt::format("ends before frame {} of id {} (tracksMeta: frames {}..{})", frame,
-                              t.id, t.initial_frame, t.final_frame));
+        throw RecordingError(
+            c.file(), c.row() + 1, 0,
+            fmt::format("ends before frame {} of id {} (tracksMeta: frames {}..{})", frame, t.id,
+                        t.initial_frame, t.final_frame));
       }
       const TrackRow row = read_row<TrackRow>(c);
       if (row.id != t.id) {
@@ -139,7 +143,7 @@ std::string slurp(const std::filesystem::path& path) {
 
 RecordingError::RecordingError(std::string file, int row, int column, const std::string& problem)
     : std::invalid_argument(
-          row == 0 ? fmt::format("{}: {}", file, problem)
+          row == 0      ? fmt::format("{}: {}", file, problem)
           : column == 0 ? fmt::format("{}: row {}: {}", file, row, problem)
                         : fmt::format("{}: row {}, column {}: {}", file, row, column, problem)),
       file_(std::move(file)),
@@ -160,7 +164,7 @@ Recording parse_recording(std::string_view tracks, std::string_view tracks_meta,
   CsvCursor meta_cursor(recording_meta, files.recording_meta.string());
   r.meta = parse_recording_meta(meta_cursor);
   CsvCursor tracks_meta_cursor(tracks_meta, files.tracks_meta.string());
-  r.tracks = parse_tracks_meta(tracks_meta_cursor, r.meta);
+  r.tracks = parse_tracks_meta(tracks_meta_cursor, r.meta, files.recording_meta.string());
   CsvCursor tracks_cursor(tracks, files.tracks.string());
   parse_tracks(tracks_cursor, r);
   return r;
@@ -173,7 +177,7 @@ Recording read_track_list(const RecordingFiles& files) {
   CsvCursor meta_cursor(recording_meta, files.recording_meta.string());
   r.meta = parse_recording_meta(meta_cursor);
   CsvCursor tracks_meta_cursor(tracks_meta, files.tracks_meta.string());
-  r.tracks = parse_tracks_meta(tracks_meta_cursor, r.meta);
+  r.tracks = parse_tracks_meta(tracks_meta_cursor, r.meta, files.recording_meta.string());
   return r;
 }
 

@@ -18,7 +18,9 @@ struct CellWriter {
     if (!first) out.push_back(',');
     first = false;
   }
-  void operator()(const char*, int v) { separate(), fmt::format_to(std::back_inserter(out), "{}", v); }
+  void operator()(const char*, int v) {
+    separate(), fmt::format_to(std::back_inserter(out), "{}", v);
+  }
   void operator()(const char*, double v, Notation notation = Notation::kFixed) {
     separate();
     if (notation == Notation::kScientific) {

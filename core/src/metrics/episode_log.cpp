@@ -48,8 +48,8 @@ std::vector<EpisodeSummary> EpisodeLog::summaries() const {
 std::string EpisodeLog::csv() const {
   std::string text = "episode,seed," + csv_columns() + ',' + kPer100sColumns + '\n';
   for (const EpisodeRow& r : rows_) {
-    text += std::to_string(r.episode) + ',' + std::to_string(r.seed) + ',' +
-            csv_values(r.summary) + ',' + per_100s_values(r.summary) + '\n';
+    text += std::to_string(r.episode) + ',' + std::to_string(r.seed) + ',' + csv_values(r.summary) +
+            ',' + per_100s_values(r.summary) + '\n';
   }
   return text;
 }

@@ -24,8 +24,8 @@ mthrl::EnvSpec make_spec(const HighdConfig& c) {
 
 void check_size(std::size_t got, std::size_t want, const char* what) {
   if (got != want) {
-    throw std::invalid_argument(std::string("highd: ") + what + " has size " +
-                                std::to_string(got) + ", expected " + std::to_string(want));
+    throw std::invalid_argument(std::string("highd: ") + what + " has size " + std::to_string(got) +
+                                ", expected " + std::to_string(want));
   }
 }
 
@@ -59,8 +59,8 @@ void HighdEnvironment::refresh() {
   ego.crashed = false;  // the scene latches collisions
   if (steps_ > 0) {
     ego.acceleration = last_command_.acceleration;
-    ego.lateral_acceleration = ego_.speed * mthrl::driving::bicycle_yaw_rate(
-                                                bicycle_, ego_.speed, last_command_.steering);
+    ego.lateral_acceleration =
+        ego_.speed * mthrl::driving::bicycle_yaw_rate(bicycle_, ego_.speed, last_command_.steering);
   }
   traffic_->advance(time_, ego, others_);
   scene_.update(ego, others_, time_);

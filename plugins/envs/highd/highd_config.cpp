@@ -20,8 +20,9 @@ KeyTable<HighdConfig> make_highd_keys() {
       KeySpec::integer("ego", &C::ego)
           .at_least(-1)
           .doc("ego track id (needs a recording id); -1 = sample a full traversal with the seed"),
-      KeySpec::choice("ego_class", &C::ego_class,
-                      {{"car", EgoClass::kCar}, {"truck", EgoClass::kTruck}, {"any", EgoClass::kAny}})
+      KeySpec::choice(
+          "ego_class", &C::ego_class,
+          {{"car", EgoClass::kCar}, {"truck", EgoClass::kTruck}, {"any", EgoClass::kAny}})
           .doc("vehicle class of a sampled ego"),
       KeySpec::real("min_traversal", &C::min_traversal)
           .at_least(0)

@@ -15,16 +15,16 @@ namespace highd {
 enum class EgoClass { kCar, kTruck, kAny };
 
 struct HighdConfig {
-  std::string path;    // directory of recordings (XX_tracks.csv, XX_tracksMeta.csv, ...)
-  int recording = 0;   // recording id; 0 = sample among every recording of `path`
-  int ego = -1;        // ego track id; -1 = sample one with the reset seed
+  std::string path;   // directory of recordings (XX_tracks.csv, XX_tracksMeta.csv, ...)
+  int recording = 0;  // recording id; 0 = sample among every recording of `path`
+  int ego = -1;       // ego track id; -1 = sample one with the reset seed
   EgoClass ego_class = EgoClass::kCar;
   double min_traversal = 380;  // a sampled ego's traveledDistance at least [m]
   bool reactive = false;       // logged vehicles switch to IDM when the ego is within their gap
   mthrl::driving::IdmParams idm;
   int simulation_frequency = 10, policy_frequency = 10;
   double speed_limit = 30;  // of every lane when the recording has none (speedLimit -1) [m/s]
-  double duration = 100;  // episode time limit [s]; the section usually ends it first
+  double duration = 100;    // episode time limit [s]; the section usually ends it first
   bool terminate_off_road = true;
   double max_steering = 0.52359877559829882;  // pi/6 [rad]
   double max_acceleration = 3.0;              // [m/s^2]

@@ -34,9 +34,9 @@ std::vector<int> recording_ids(const std::filesystem::path& dir) {
 }
 
 bool qualifies(const TrackMeta& t, const HighdConfig& config) {
-  const bool class_ok = config.ego_class == EgoClass::kAny ||
-                        (config.ego_class == EgoClass::kCar) ==
-                            (t.vehicle_class == VehicleClass::kCar);
+  const bool class_ok =
+      config.ego_class == EgoClass::kAny ||
+      (config.ego_class == EgoClass::kCar) == (t.vehicle_class == VehicleClass::kCar);
   return class_ok && t.traveled_distance >= config.min_traversal && t.num_frames >= 2;
 }
 
@@ -47,10 +47,9 @@ RecordingIndex::RecordingIndex(const HighdConfig& config)
   std::vector<int> ids = recording_ids(dir_);
   if (config.recording > 0) {
     if (std::find(ids.begin(), ids.end(), config.recording) == ids.end()) {
-      throw std::invalid_argument(fmt::format("highd: no recording {} ({}_tracks.csv) in {}",
-                                              config.recording,
-                                              mthrl::highd::recording_prefix(config.recording),
-                                              dir_.string()));
+      throw std::invalid_argument(
+          fmt::format("highd: no recording {} ({}_tracks.csv) in {}", config.recording,
+                      mthrl::highd::recording_prefix(config.recording), dir_.string()));
     }
     ids = {config.recording};
   }

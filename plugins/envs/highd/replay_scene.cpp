@@ -111,9 +111,7 @@ std::optional<mthrl::VehicleState> ReplayScene::neighbour(int lane, mthrl::Side 
   return vehicles_[static_cast<std::size_t>(i)];
 }
 
-double ReplayScene::ego_centre_offset() const {
-  return ego().y - frame_->lane_centre(ego().lane);
-}
+double ReplayScene::ego_centre_offset() const { return ego().y - frame_->lane_centre(ego().lane); }
 
 double ReplayScene::ttc_to_leader(int lane, double cap) const {
   const int i = neighbour_index(lane, mthrl::Side::kFront);

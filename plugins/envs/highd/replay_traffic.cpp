@@ -101,9 +101,8 @@ void ReplayTraffic::advance(double t, const VehicleState& ego, std::vector<Vehic
   if (!reactive_) return;
   for (std::size_t k = 0; k < out.size(); ++k) {
     VehicleState& v = out[k];
-    auto it = std::find_if(tracks_.begin(), tracks_.end(), [&](const Track& tr) {
-      return recording_.tracks[tr.index].id == v.id;
-    });
+    auto it = std::find_if(tracks_.begin(), tracks_.end(),
+                           [&](const Track& tr) { return recording_.tracks[tr.index].id == v.id; });
     if (it->reactive) {
       simulate(*it, dt, ego, out);
       v = it->simulated;

@@ -40,8 +40,7 @@ struct Placement {
 class CarriagewayRecorder {
  public:
   CarriagewayRecorder(const HighdExportOptions& o, Placement placement, std::uint64_t seed)
-      : placement_(placement),
-        sim_(Road(o.lanes, o.lane_width, 10000, 30), SimulationParams{}) {
+      : placement_(placement), sim_(Road(o.lanes, o.lane_width, 10000, 30), SimulationParams{}) {
     PaperTraffic traffic;
     traffic.vc_ratio = o.vc_ratio;
     EgoModel ego;
@@ -103,8 +102,8 @@ class CarriagewayRecorder {
     row.y_velocity = g * v.vy();
     // The command the last frame integrated: along the heading, and v times the yaw rate across.
     const double along = v.applied.acceleration;
-    const double across = v.speed * mthrl::driving::bicycle_yaw_rate(sim_.params().bicycle,
-                                                                     v.speed, v.applied.steering);
+    const double across = v.speed * mthrl::driving::bicycle_yaw_rate(sim_.params().bicycle, v.speed,
+                                                                     v.applied.steering);
     row.x_acceleration = g * (along * v.cos_heading - across * v.sin_heading);
     row.y_acceleration = g * (along * v.sin_heading + across * v.cos_heading);
     rows_[static_cast<std::size_t>(row.id) - first_id_].push_back(row);
@@ -158,9 +157,10 @@ Recording export_highd(const HighdExportOptions& o) {
 }
 
 int export_highd_command(const std::vector<std::string>& args) {
-  CLI::App app{"Write episodes of the highway simulator as a highD-format recording (synthetic "
-               "data for the highd env)",
-               "mthrl export-highd"};
+  CLI::App app{
+      "Write episodes of the highway simulator as a highD-format recording (synthetic "
+      "data for the highd env)",
+      "mthrl export-highd"};
   HighdExportOptions o;
   std::string out;
   app.add_option("--out", out, "output directory (DIR/XX_tracks.csv, ...)")->required();
@@ -185,9 +185,10 @@ int export_highd_command(const std::vector<std::string>& args) {
   }
   const Recording r = export_highd(o);
   mthrl::highd::write_recording(r, out);
-  fmt::print("{}: recording {} (synthetic, from the highway simulator): {} tracks, {} rows, "
-             "{:.0f} s\n",
-             out, o.recording_id, r.tracks.size(), r.rows.size(), r.meta.duration);
+  fmt::print(
+      "{}: recording {} (synthetic, from the highway simulator): {} tracks, {} rows, "
+      "{:.0f} s\n",
+      out, o.recording_id, r.tracks.size(), r.rows.size(), r.meta.duration);
   return 0;
 }
 

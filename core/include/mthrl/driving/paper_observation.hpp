@@ -42,15 +42,16 @@ MTHRL_API PaperObservation paper_observation(const DrivingScene& scene,
                                              const PaperObservationParams& params);
 // The normalised view of a raw state; `road_length` is the extent x is mapped over [m].
 MTHRL_API void normalise_paper_observation(const PaperObservation& raw, const DrivingScene& scene,
-                                           double road_length,
-                                           const PaperObservationParams& params,
+                                           double road_length, const PaperObservationParams& params,
                                            std::span<float> out);
 
 // The keys of PaperObservationParams: observation_behind, observation_ahead.
 inline KeyTable<PaperObservationParams> paper_observation_keys() {
   using O = PaperObservationParams;
   return {
-      KeySpec::real("observation_behind", &O::behind).at_least(0).doc("paper state range behind [m]"),
+      KeySpec::real("observation_behind", &O::behind)
+          .at_least(0)
+          .doc("paper state range behind [m]"),
       KeySpec::real("observation_ahead", &O::ahead).above(0).doc("paper state range ahead [m]"),
   };
 }

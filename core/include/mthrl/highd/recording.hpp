@@ -60,9 +60,9 @@ struct TrackMeta {
   int initial_frame = 0, final_frame = 0, num_frames = 0;
   VehicleClass vehicle_class = VehicleClass::kCar;
   int driving_direction = 2;
-  double traveled_distance = 0;  // [m]
+  double traveled_distance = 0;                                        // [m]
   double min_x_velocity = 0, max_x_velocity = 0, mean_x_velocity = 0;  // magnitudes [m/s]
-  double min_dhw = -1, min_thw = -1, min_ttc = -1;                      // -1: never valid
+  double min_dhw = -1, min_thw = -1, min_ttc = -1;                     // -1: never valid
   int num_lane_changes = 0;
 
   template <class Self, class F>
@@ -109,8 +109,8 @@ struct TrackRow {
 
 struct Recording {
   RecordingMeta meta;
-  std::vector<TrackMeta> tracks;  // tracks[i].id == i + 1
-  std::vector<TrackRow> rows;     // grouped by id, frames ascending
+  std::vector<TrackMeta> tracks;       // tracks[i].id == i + 1
+  std::vector<TrackRow> rows;          // grouped by id, frames ascending
   std::vector<std::size_t> first_row;  // tracks[i]'s rows start at rows[first_row[i]]
 
   // The rows of tracks[index] (numFrames of them).

@@ -10,8 +10,8 @@
 //   episode,seed,TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_C,TTC_T,TR_train,steps,time_s,
 //   TR_100s,TLC_100s,collisions_100s
 // where the last three are the sums over the episode (TR, TLC, collisions) per 100 s of its
-// driving (EpisodeSummary::per_100s). Numbers are printed in their shortest form that reads back exactly ("0.1", "1000", "1e-05"),
-// so that the same episodes give the same bytes.
+// driving (EpisodeSummary::per_100s). Numbers are printed in their shortest form that reads back
+// exactly ("0.1", "1000", "1e-05"), so that the same episodes give the same bytes.
 //
 // csv_columns() and csv_values() give the metric part of such a row for other logs (the runner's
 // progress.csv).
