@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "environment.hpp"
+#include "highd_environment.hpp"
 #include "highd_config.hpp"
 #include "mthrl/plugin.hpp"
 

@@ -1,4 +1,4 @@
-#include "environment.hpp"
+#include "highd_environment.hpp"
 
 #include <cmath>
 #include <stdexcept>
