@@ -7,4 +7,5 @@ target_include_directories(highd_replay INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 mthrl_add_plugin(highd KIND env
   SOURCES highd.cpp
+  TESTS env_test.cpp
   LIBS highd_replay)
