@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "csv_cursor.hpp"
 #include "mthrl/highd/geometry.hpp"
@@ -131,12 +130,15 @@ void parse_tracks(CsvCursor& c, Recording& r) {
   if (c.next_line()) c.fail(0, "rows after the last frame of the last id in tracksMeta");
 }
 
+// The whole file in one read (a stringstream copy would double the load time of 38 MB).
 std::string slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw RecordingError(path.string(), 0, 0, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return std::move(text).str();
+  std::string text(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!in) throw RecordingError(path.string(), 0, 0, "cannot read the file");
+  return text;
 }
 
 }  // namespace
