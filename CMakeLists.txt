@@ -11,6 +11,7 @@ option(MTHRL_NATIVE "Compile for the build machine (-march=native); off for port
 option(MTHRL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MTHRL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MTHRL_WITH_LIBTORCH "Build the opt-in libtorch comparison benchmark" OFF)
+option(MTHRL_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; tools/run-fuzz.sh)" OFF)
 option(MTHRL_PORTABLE_NUMERICS
        "The same numbers on every x86-64 machine: no -march=native, no floating-point contraction \
 (the determinism hash test compares its checked-in hash only then)" OFF)
@@ -46,4 +47,8 @@ if(MTHRL_BUILD_TESTS)
 endif()
 if(MTHRL_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MTHRL_FUZZ)
+  enable_testing()  # fuzz/ registers bounded-time runs with ctest
+  add_subdirectory(fuzz)
 endif()

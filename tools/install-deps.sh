@@ -8,6 +8,7 @@ packages=(
   cmake ninja-build g++ pkg-config git clang-format
   libboost-dev libeigen3-dev libyaml-cpp-dev libfmt-dev libceres-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev  # the opt-in fuzz targets (MTHRL_FUZZ, tools/run-fuzz.sh): libFuzzer
 )
 
 missing=()
