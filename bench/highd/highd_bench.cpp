@@ -124,6 +124,7 @@ void BM_HighdStep(benchmark::State& state) {
   c.path = recording_dir().string();
   c.reactive = state.range(0) != 0;
   highd::HighdEnvironment env(c);
+  env.reset(0);
   run(state, env, highway_steps_per_s());
 }
 BENCHMARK(BM_HighdStep)->ArgName("reactive")->Arg(0)->Arg(1);

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <sstream>
 
 #include "support/host_run.hpp"
@@ -168,6 +169,35 @@ TEST(Train, TheSameSeedGivesTheSameRunInTwoProcesses) {
   EXPECT_EQ(read(a / "model" / "low.state"), read(b / "model" / "low.state"));
   EXPECT_EQ(read(a / "model" / "high.state"), read(b / "model" / "high.state"));
   EXPECT_NE(read(a / "model" / "low.state"), read(c / "model" / "low.state"));
+}
+
+// Table III: a model trained on highway evaluates on highD-format data (here a synthetic export)
+// with --env highd, into RUN_DIR/test-highd; a malformed recording is bad input naming the file,
+// row and column, which `mthrl validate` (loading nothing) does not read.
+TEST(Eval, OnHighdReplayWithEnvHighd) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path data = testing::scratch_dir("data");
+  ASSERT_EQ(run_host({"export-highd", "--out", data.string(), "--duration", "30"}).status, 0);
+  const std::filesystem::path dir = testing::scratch_dir("run") / "run";
+  ASSERT_EQ(train("ppo", dir).status, 0);
+  const HostRun eval = run_host({"eval", dir.string(), "--env", "highd", "--set",
+                                 "env.path=" + data.string(), "--episodes", "2"});
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  EXPECT_THAT(eval.out, HasSubstr("| ppo |"));
+  EXPECT_THAT(read(dir / "test-highd" / "episodes.csv"),
+              StartsWith(std::string("episode,seed,") + kMetricColumns +
+                         ",TR_100s,TLC_100s,collisions_100s\n"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "test"));
+
+  std::string tracks = read(data / "01_tracks.csv");
+  tracks.replace(tracks.find("\n", tracks.find("\n") + 1) - 1, 1, "9");  // row 2's laneId
+  std::ofstream(data / "01_tracks.csv") << tracks;
+  const std::string env = "env={plugin: highd, path: " + data.string() + "}";
+  EXPECT_EQ(run_host({"validate", config("idm_stanley"), "--set", env}).status, 0);
+  const HostRun bad = run_host({"eval", config("idm_stanley"), "--env", "highd", "--set",
+                                "env.path=" + data.string(), "--out", (dir / "bad").string()});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_THAT(bad.err, HasSubstr("01_tracks.csv: row 2, column 25: laneId 9"));
 }
 
 }  // namespace

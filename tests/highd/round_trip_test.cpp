@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "highd_environment.hpp"
 #include "export_highd.hpp"
+#include "highd_environment.hpp"
 #include "mthrl/highd/io.hpp"
 #include "support/test_paths.hpp"
 
@@ -62,6 +62,7 @@ TEST(HighdRoundTrip, ReplayReproducesTheSimulatorWithinOneCentimetre) {
         config.ego = ego;
         config.simulation_frequency = config.policy_frequency = frequency;
         highd::HighdEnvironment env(config);
+        env.reset(0);
         const TrackMeta& meta = truth.tracks[static_cast<std::size_t>(ego - 1)];
         const mthrl::highd::DirectionFrame& frame = env.traffic().frame();
         ASSERT_EQ(frame.direction(), direction);

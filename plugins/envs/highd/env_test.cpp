@@ -60,13 +60,15 @@ TEST(HighdEnv, BadDirectoryRecordingOrEgoIsBadInput) {
   EXPECT_THROW(HighdEnvironment(sample_config(dir / "missing")), std::invalid_argument);
   HighdConfig c = sample_config(dir);
   c.recording = 2;
-  EXPECT_THROW(HighdEnvironment{c}, std::invalid_argument);
-  c = sample_config(dir, 7);
-  EXPECT_THROW(HighdEnvironment{c}, std::invalid_argument);
+  HighdEnvironment no_recording(c);  // the first reset reads the directory
+  EXPECT_THROW(no_recording.reset(0), std::invalid_argument);
+  HighdEnvironment no_track(sample_config(dir, 7));
+  EXPECT_THROW(no_track.reset(0), std::invalid_argument);
 }
 
 TEST(HighdEnv, EgoStartsAtItsLoggedStateAndNeighboursComeFromGeometry) {
   HighdEnvironment env(sample_config(write_sample()));
+  env.reset(0);
   const mthrl::DrivingScene& s = env.scene();
   EXPECT_EQ(s.lane_count(), 3);
   EXPECT_DOUBLE_EQ(s.lane_width(0), 4.0);
@@ -94,6 +96,7 @@ TEST(HighdEnv, EgoStartsAtItsLoggedStateAndNeighboursComeFromGeometry) {
 
 TEST(HighdEnv, DirectionOneIsTurnedNotMirrored) {
   HighdEnvironment env(sample_config(write_sample(), 6));
+  env.reset(0);
   const mthrl::DrivingScene& s = env.scene();
   EXPECT_NEAR(s.ego().speed, 30, 1e-9);
   EXPECT_NEAR(s.ego().vx(), 30, 1e-9);  // towards +x
@@ -105,6 +108,7 @@ TEST(HighdEnv, DirectionOneIsTurnedNotMirrored) {
 
 TEST(HighdEnv, SectionEndTruncatesAndTheSameSeedGivesTheSameEpisode) {
   HighdEnvironment env(sample_config(write_sample()));
+  env.reset(0);
   const std::vector<double> hold = {0, 0};
   mthrl::StepResult r;
   double last_x = 0;
@@ -139,6 +143,7 @@ TEST(HighdEnv, ReactiveFollowersBrakeForTheEgo) {
     HighdConfig c = sample_config(dir);
     c.reactive = reactive;
     HighdEnvironment env(c);
+    env.reset(0);
     mthrl::StepResult r;
     do {  // brake to about a stop, not into reverse
       const std::vector<double> brake = {0, env.scene().ego().speed > 1 ? -3.0 : 0.0};

@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include "highd_environment.hpp"
 #include "highd_config.hpp"
+#include "highd_environment.hpp"
 #include "mthrl/plugin.hpp"
 
 namespace {

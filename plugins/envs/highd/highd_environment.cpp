@@ -1,6 +1,7 @@
 #include "highd_environment.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -34,15 +35,17 @@ void check_size(std::size_t got, std::size_t want, const char* what) {
 HighdEnvironment::HighdEnvironment(const HighdConfig& config)
     : config_(config),
       spec_(make_spec(config)),
-      index_(config),
       max_steps_(
           static_cast<std::int64_t>(std::ceil(config.duration * config.policy_frequency - 1e-9))) {
-  reset(0);
+  if (!std::filesystem::is_directory(config.path)) {
+    throw std::invalid_argument("highd: " + config.path + " is not a directory");
+  }
 }
 
 void HighdEnvironment::reset(std::uint64_t seed) {
-  episode_ = index_.choose(seed);
-  traffic_.emplace(index_.load(episode_.recording), episode_.track, config_);
+  if (!index_) index_.emplace(config_);
+  episode_ = index_->choose(seed);
+  traffic_.emplace(index_->load(episode_.recording), episode_.track, config_);
   const double limit = traffic_->recording().meta.speed_limit;
   scene_.reset(&traffic_->frame(), limit > 0 ? limit : config_.speed_limit);
   ego_shape_ = traffic_->ego_start();
@@ -67,6 +70,7 @@ void HighdEnvironment::refresh() {
 }
 
 mthrl::StepResult HighdEnvironment::step(std::span<const double> action) {
+  if (!traffic_) throw std::logic_error("highd: step() before the first reset()");
   check_size(action.size(), 2, "the action");
   for (double a : action) {
     if (!std::isfinite(a)) {

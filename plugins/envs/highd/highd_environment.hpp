@@ -24,7 +24,9 @@ namespace highd {
 
 class HighdEnvironment final : public mthrl::Env {
  public:
-  // Indexes the recordings and starts the episode of seed 0.
+  // Checks that the recordings' directory exists, and reads nothing (so that `mthrl validate`,
+  // which makes every plugin object, stays fast): the first reset() indexes the directory
+  // (RecordingIndex) and loads its episode's recording. scene() must not be queried before.
   explicit HighdEnvironment(const HighdConfig& config);
 
   const mthrl::EnvSpec& spec() const override { return spec_; }
@@ -43,7 +45,7 @@ class HighdEnvironment final : public mthrl::Env {
 
   HighdConfig config_;
   mthrl::EnvSpec spec_;
-  RecordingIndex index_;
+  std::optional<RecordingIndex> index_;  // made by the first reset()
   EgoChoice episode_;
   std::optional<ReplayTraffic> traffic_;
   ReplayScene scene_;
