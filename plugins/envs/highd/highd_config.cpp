@@ -41,12 +41,6 @@ KeyTable<HighdConfig> make_highd_keys() {
       KeySpec::real("duration", &C::duration).above(0).doc("episode time limit [s]"),
       KeySpec::boolean("terminate_off_road", &C::terminate_off_road)
           .doc("leaving the road ends the episode"),
-      KeySpec::real("action.max_steering", &C::max_steering)
-          .above(0)
-          .doc("steering bound of the action [rad] (paper: pi/6)"),
-      KeySpec::real("action.max_acceleration", &C::max_acceleration)
-          .above(0)
-          .doc("acceleration bound of the action [m/s^2] (paper: 3)"),
       KeySpec::integer("cached_recordings", &C::cached_recordings)
           .at_least(1)
           .doc("recordings kept loaded at once (about 60 MB each for 17 minutes)"),
@@ -61,6 +55,7 @@ KeyTable<HighdConfig> make_highd_keys() {
                     .at_least(0)
                     .doc("reactive: IDM jam distance d0, centre to centre [m]"),
             });
+  t.include("action", &C::action, mthrl::driving::action_box_keys());
   t.include(&C::observation, mthrl::driving::paper_observation_keys());
   t.add(KeySpec::real("observation_road_length", &C::observation_road_length)
             .above(0)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mthrl/config/key_table.hpp"
+#include "mthrl/driving/action_command.hpp"
 #include "mthrl/driving/idm.hpp"
 #include "mthrl/driving/paper_observation.hpp"
 #include "mthrl/driving/paper_reward.hpp"
@@ -26,8 +27,7 @@ struct HighdConfig {
   double speed_limit = 30;  // of every lane when the recording has none (speedLimit -1) [m/s]
   double duration = 100;    // episode time limit [s]; the section usually ends it first
   bool terminate_off_road = true;
-  double max_steering = 0.52359877559829882;  // pi/6 [rad]
-  double max_acceleration = 3.0;              // [m/s^2]
+  mthrl::driving::ActionBox action;
   mthrl::driving::PaperObservationParams observation;
   // The x extent the normalised observation maps to [-1, 1]: the highway env's road_length, so
   // that a policy trained there sees positions on the scale it knows.

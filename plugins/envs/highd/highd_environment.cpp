@@ -15,9 +15,7 @@ namespace {
 mthrl::EnvSpec make_spec(const HighdConfig& c) {
   mthrl::EnvSpec spec;
   spec.observation_size = mthrl::driving::kPaperObservationSize;
-  spec.action.low = {-c.max_steering, -c.max_acceleration};
-  spec.action.high = {c.max_steering, c.max_acceleration};
-  spec.action_names = {"steering", "acceleration"};
+  mthrl::driving::set_action_spec(c.action, &spec);
   spec.control_period = 1.0 / c.policy_frequency;
   spec.max_episode_time = c.duration;
   return spec;
@@ -71,17 +69,8 @@ void HighdEnvironment::refresh() {
 
 mthrl::StepResult HighdEnvironment::step(std::span<const double> action) {
   if (!traffic_) throw std::logic_error("highd: step() before the first reset()");
-  check_size(action.size(), 2, "the action");
-  for (double a : action) {
-    if (!std::isfinite(a)) {
-      throw std::invalid_argument("highd: the action [" + std::to_string(action[0]) + ", " +
-                                  std::to_string(action[1]) + "] is not finite");
-    }
-  }
-  using mthrl::driving::clip;
-  const mthrl::driving::BicycleCommand command{
-      clip(action[1], -config_.max_acceleration, config_.max_acceleration),
-      clip(action[0], -config_.max_steering, config_.max_steering)};
+  const mthrl::driving::BicycleCommand command =
+      mthrl::driving::action_command(action, config_.action, "highd");
   const int frames = config_.simulation_frequency / config_.policy_frequency;
   const double dt = 1.0 / config_.simulation_frequency;
   for (int f = 0; f < frames; ++f) {

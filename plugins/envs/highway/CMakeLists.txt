@@ -3,7 +3,7 @@
 add_library(highway_sim OBJECT
   env_config.cpp environment.cpp env_state.cpp highway_scene.cpp
   road.cpp lane_occupancy.cpp idm_mobil.cpp collisions.cpp simulation.cpp spawn.cpp
-  kinematics_observation.cpp highway_env_reward.cpp export_highd.cpp)
+  kinematics_observation.cpp highway_env_reward.cpp command_line.cpp export_highd.cpp)
 target_link_libraries(highway_sim PUBLIC mthrl::core PRIVATE CLI11::CLI11)
 target_include_directories(highway_sim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 

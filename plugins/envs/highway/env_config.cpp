@@ -163,12 +163,7 @@ KeyTable<HighwayConfig> make_highway_keys() {
                              .doc("the ego's target speed other vehicles' MOBIL assumes when "
                                   "parity is off [m/s]"),
                      });
-  t.add(KeySpec::real("action.max_steering", &C::max_steering)
-            .above(0)
-            .doc("steering bound of the action [rad] (paper: pi/6)"));
-  t.add(KeySpec::real("action.max_acceleration", &C::max_acceleration)
-            .above(0)
-            .doc("acceleration bound of the action [m/s^2] (paper: 3)"));
+  t.include("action", &C::action, mthrl::driving::action_box_keys());
   t.add(KeySpec::choice(
             "observation", &C::observation,
             {{"paper", ObservationModel::kPaper}, {"kinematics", ObservationModel::kKinematics}})

@@ -8,6 +8,7 @@
 
 #include "highway_env_reward.hpp"
 #include "mthrl/config/key_table.hpp"
+#include "mthrl/driving/action_command.hpp"
 #include "mthrl/driving/paper_observation.hpp"
 #include "mthrl/driving/paper_reward.hpp"
 #include "simulation.hpp"
@@ -29,8 +30,7 @@ struct HighwayConfig {
   int simulation_frequency = 10, policy_frequency = 10;
   double duration = 100.0;
   bool terminate_off_road = true;
-  double max_steering = 0.52359877559829882;  // pi/6 [rad]
-  double max_acceleration = 3.0;              // [m/s^2]
+  mthrl::driving::ActionBox action;
   ObservationModel observation = ObservationModel::kPaper;
   mthrl::driving::PaperObservationParams paper_observation;
   RewardModel reward = RewardModel::kPaper;

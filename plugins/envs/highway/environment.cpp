@@ -20,9 +20,7 @@ mthrl::EnvSpec make_spec(const HighwayConfig& c) {
   spec.observation_size = c.observation == ObservationModel::kPaper
                               ? mthrl::driving::kPaperObservationSize
                               : kKinematicsRows * kKinematicsFeatures;
-  spec.action.low = {-c.max_steering, -c.max_acceleration};
-  spec.action.high = {c.max_steering, c.max_acceleration};
-  spec.action_names = {"steering", "acceleration"};
+  mthrl::driving::set_action_spec(c.action, &spec);
   spec.control_period = 1.0 / c.policy_frequency;
   spec.max_episode_time = c.duration;
   return spec;
@@ -64,17 +62,8 @@ void HighwayEnvironment::reset(std::uint64_t seed) {
 }
 
 mthrl::StepResult HighwayEnvironment::step(std::span<const double> action) {
-  check_size(action.size(), 2, "the action");
-  for (double a : action) {
-    if (!std::isfinite(a)) {
-      throw std::invalid_argument("highway: the action [" + std::to_string(action[0]) + ", " +
-                                  std::to_string(action[1]) + "] is not finite");
-    }
-  }
-  using mthrl::driving::clip;
-  const mthrl::driving::BicycleCommand command{
-      clip(action[1], -config_.max_acceleration, config_.max_acceleration),
-      clip(action[0], -config_.max_steering, config_.max_steering)};
+  const mthrl::driving::BicycleCommand command =
+      mthrl::driving::action_command(action, config_.action, "highway");
   clock_.step(sim_, command);
   ++steps_;
   scene_.refresh(clock_.time());

@@ -4,9 +4,9 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <iostream>
 #include <stdexcept>
 
+#include "command_line.hpp"
 #include "mthrl/driving/bicycle.hpp"
 #include "mthrl/highd/derive.hpp"
 #include "mthrl/highd/io.hpp"
@@ -173,16 +173,7 @@ int export_highd_command(const std::vector<std::string>& args) {
   app.add_option("--lanes", o.lanes, "lanes per direction (default 3)")->check(CLI::Range(1, 6));
   app.add_option("--vc-ratio", o.vc_ratio, "traffic density as a V/C ratio (default 0.3)")
       ->check(CLI::PositiveNumber);
-  std::vector<const char*> argv{"export-highd"};
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    throw std::invalid_argument(std::string("export-highd: ") + e.what());
-  }
+  if (!parse_command_line(app, "export-highd", args)) return 0;
   const Recording r = export_highd(o);
   mthrl::highd::write_recording(r, out);
   fmt::print(

@@ -4,9 +4,9 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <iostream>
 #include <stdexcept>
 
+#include "command_line.hpp"
 #include "highway_env_reward.hpp"
 #include "init_csv.hpp"
 #include "kinematics_observation.hpp"
@@ -138,16 +138,7 @@ int replay_command(const std::vector<std::string>& args) {
   app.add_option("--duration", o.duration, "truncation horizon [s] (default 30)");
   app.add_option("--out", out_path, "output SIM.csv (SIM.policy.csv is written beside it)")
       ->required();
-  std::vector<const char*> argv{"highway-replay"};
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  try {
-    app.parse(static_cast<int>(argv.size()), argv.data());
-  } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
-    return 0;
-  } catch (const CLI::ParseError& e) {
-    throw std::runtime_error(std::string("highway-replay: ") + e.what());
-  }
+  if (!parse_command_line(app, "highway-replay", args)) return 0;
   o.actions = parse_actions(actions);
   const ReplayOutput result = run_replay(o);
   mthrl::write_file_atomically(out_path, result.sim_csv);
