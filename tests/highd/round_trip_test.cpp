@@ -1,6 +1,7 @@
-// highway -> export-highd -> highd replay: every replayed vehicle is where the highway simulator
-// had it, within 0.01 m (the format's 2 decimals), at control periods on and between frames, for
-// egos of both driving directions; and the ego starts at its track's logged state.
+// export-highd keeps the format's relations, and highway -> export-highd -> highd replay puts
+// every replayed vehicle where the highway simulator had it, within 0.01 m (the format's 2
+// decimals), at control periods on and between frames, for egos of both driving directions; the
+// ego starts at its track's logged state.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 
 #include "export_highd.hpp"
 #include "highd_environment.hpp"
+#include "mthrl/highd/geometry.hpp"
 #include "mthrl/highd/io.hpp"
 #include "support/test_paths.hpp"
 
@@ -41,6 +43,52 @@ std::vector<int> egos(const Recording& r, int direction, std::size_t n) {
     }
   }
   return ids;
+}
+
+// export-highd's recordings keep every consistency relation of the format, in both directions.
+TEST(HighdExport, EveryRelationOfTheFormatHolds) {
+  highway::HighdExportOptions options;
+  options.episodes = 2;
+  options.duration = 20;
+  options.lanes = 2;
+  const Recording r = highway::export_highd(options);
+  ASSERT_GT(r.tracks.size(), 10u);
+  std::size_t rows = 0;
+  double time = 0, distance = 0;
+  int cars = 0, directions[3] = {0, 0, 0};
+  for (std::size_t k = 0; k < r.tracks.size(); ++k) {
+    const TrackMeta& t = r.tracks[k];
+    EXPECT_EQ(t.id, static_cast<int>(k) + 1);
+    EXPECT_EQ(t.num_frames, t.final_frame - t.initial_frame + 1);
+    EXPECT_LE(t.final_frame, std::lround(r.meta.duration * 25));
+    for (const TrackRow& row : r.rows_of(k)) {
+      EXPECT_EQ(row.id, t.id);
+      EXPECT_GE(mthrl::highd::lane_index(r.meta, t.driving_direction, row.lane_id), 0);
+      EXPECT_EQ(row.x_velocity > 0, t.driving_direction == 2);
+      if (row.preceding_id > 0) {  // the preceding vehicle has this one as its follower
+        const std::size_t p = static_cast<std::size_t>(row.preceding_id - 1);
+        EXPECT_EQ(r.rows_of(p)[static_cast<std::size_t>(row.frame - r.tracks[p].initial_frame)]
+                      .following_id,
+                  t.id);
+      }
+    }
+    rows += static_cast<std::size_t>(t.num_frames);
+    time += (t.num_frames - 1) / 25.0;
+    distance += t.traveled_distance;
+    cars += t.vehicle_class == mthrl::highd::VehicleClass::kCar;
+    ++directions[t.driving_direction];
+  }
+  EXPECT_EQ(r.rows.size(), rows);
+  EXPECT_EQ(r.meta.num_vehicles, static_cast<int>(r.tracks.size()));
+  EXPECT_EQ(r.meta.num_cars, cars);
+  EXPECT_DOUBLE_EQ(r.meta.total_driven_time, time);
+  EXPECT_DOUBLE_EQ(r.meta.total_driven_distance, distance);
+  EXPECT_GT(directions[1], 0);
+  EXPECT_GT(directions[2], 0);
+  // Written and read back, it passes every check of the reader.
+  const std::filesystem::path dir = mthrl::testing::scratch_dir();
+  mthrl::highd::write_recording(r, dir);
+  EXPECT_EQ(mthrl::highd::read_recording(mthrl::highd::recording_files(dir, 1)).rows.size(), rows);
 }
 
 TEST(HighdRoundTrip, ReplayReproducesTheSimulatorWithinOneCentimetre) {

@@ -1,8 +1,8 @@
 #pragma once
 // The recordings of a directory, indexed once: their track lists (recordingMeta and tracksMeta,
-// small files) are read when the env is made, and give the ego candidates; the tracks are loaded
-// on first use and kept, the `cached_recordings` most recently used at most, so that sampling an
-// episode does not reload files.
+// small files) are read when the index is made (the env's first reset), and give the ego
+// candidates; the tracks are loaded on first use and kept, the `cached_recordings` most recently
+// used at most, so that sampling an episode does not reload files.
 
 #include <cstdint>
 #include <filesystem>
@@ -36,7 +36,6 @@ class RecordingIndex {
 
   // The configured ego, or one of the candidates drawn with `seed`.
   EgoChoice choose(std::uint64_t seed) const;
-  const std::vector<EgoChoice>& candidates() const { return candidates_; }
   // The recording, loaded (and validated) on first use.
   std::shared_ptr<const LoadedRecording> load(int recording);
 
