@@ -3,4 +3,4 @@
 list(APPEND MTHRL_DRIVING_SOURCES src/driving/math.cpp src/driving/idm.cpp
      src/driving/lane_follower.cpp src/driving/bicycle.cpp src/driving/stanley.cpp
      src/driving/scene_controllers.cpp src/driving/paper_observation.cpp
-     src/driving/paper_reward.cpp src/driving/action_command.cpp)
+     src/driving/paper_reward.cpp src/driving/driving_env.cpp)

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "mthrl/config/key_table.hpp"
-#include "mthrl/driving/action_command.hpp"
+#include "mthrl/driving/driving_env.hpp"
 #include "mthrl/driving/idm.hpp"
 #include "mthrl/driving/paper_observation.hpp"
 #include "mthrl/driving/paper_reward.hpp"

@@ -10,29 +10,11 @@
 #include "mthrl/driving/paper_reward.hpp"
 
 namespace highd {
-namespace {
-
-mthrl::EnvSpec make_spec(const HighdConfig& c) {
-  mthrl::EnvSpec spec;
-  spec.observation_size = mthrl::driving::kPaperObservationSize;
-  mthrl::driving::set_action_spec(c.action, &spec);
-  spec.control_period = 1.0 / c.policy_frequency;
-  spec.max_episode_time = c.duration;
-  return spec;
-}
-
-void check_size(std::size_t got, std::size_t want, const char* what) {
-  if (got != want) {
-    throw std::invalid_argument(std::string("highd: ") + what + " has size " + std::to_string(got) +
-                                ", expected " + std::to_string(want));
-  }
-}
-
-}  // namespace
 
 HighdEnvironment::HighdEnvironment(const HighdConfig& config)
     : config_(config),
-      spec_(make_spec(config)),
+      spec_(mthrl::driving::driving_env_spec(config.action, mthrl::driving::kPaperObservationSize,
+                                             config.policy_frequency, config.duration)),
       max_steps_(
           static_cast<std::int64_t>(std::ceil(config.duration * config.policy_frequency - 1e-9))) {
   if (!std::filesystem::is_directory(config.path)) {
@@ -102,14 +84,14 @@ mthrl::StepResult HighdEnvironment::step(std::span<const double> action) {
 }
 
 void HighdEnvironment::observe(std::span<double> out) const {
-  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  mthrl::driving::check_observation_buffer(out.size(), spec_, "highd");
   const mthrl::driving::PaperObservation obs =
       mthrl::driving::paper_observation(scene_, config_.observation);
   std::copy(obs.begin(), obs.end(), out.begin());
 }
 
 void HighdEnvironment::observe_normalised(std::span<float> out) const {
-  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  mthrl::driving::check_observation_buffer(out.size(), spec_, "highd");
   mthrl::driving::normalise_paper_observation(
       mthrl::driving::paper_observation(scene_, config_.observation), scene_,
       config_.observation_road_length, config_.observation, out);

@@ -8,7 +8,7 @@
 
 #include "highway_env_reward.hpp"
 #include "mthrl/config/key_table.hpp"
-#include "mthrl/driving/action_command.hpp"
+#include "mthrl/driving/driving_env.hpp"
 #include "mthrl/driving/paper_observation.hpp"
 #include "mthrl/driving/paper_reward.hpp"
 #include "simulation.hpp"

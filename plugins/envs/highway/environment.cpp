@@ -16,21 +16,11 @@ namespace highway {
 namespace {
 
 mthrl::EnvSpec make_spec(const HighwayConfig& c) {
-  mthrl::EnvSpec spec;
-  spec.observation_size = c.observation == ObservationModel::kPaper
-                              ? mthrl::driving::kPaperObservationSize
-                              : kKinematicsRows * kKinematicsFeatures;
-  mthrl::driving::set_action_spec(c.action, &spec);
-  spec.control_period = 1.0 / c.policy_frequency;
-  spec.max_episode_time = c.duration;
-  return spec;
-}
-
-void check_size(std::size_t got, std::size_t want, const char* what) {
-  if (got != want) {
-    throw std::invalid_argument(std::string("highway: ") + what + " has size " +
-                                std::to_string(got) + ", expected " + std::to_string(want));
-  }
+  return mthrl::driving::driving_env_spec(c.action,
+                                          c.observation == ObservationModel::kPaper
+                                              ? mthrl::driving::kPaperObservationSize
+                                              : kKinematicsRows * kKinematicsFeatures,
+                                          c.policy_frequency, c.duration);
 }
 
 }  // namespace
@@ -109,7 +99,7 @@ double HighwayEnvironment::reward(const mthrl::driving::BicycleCommand& command)
 }
 
 void HighwayEnvironment::observe(std::span<double> out) const {
-  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  mthrl::driving::check_observation_buffer(out.size(), spec_, "highway");
   if (config_.observation == ObservationModel::kPaper) {
     const mthrl::driving::PaperObservation obs =
         mthrl::driving::paper_observation(scene_, config_.paper_observation);
@@ -122,7 +112,7 @@ void HighwayEnvironment::observe(std::span<double> out) const {
 }
 
 void HighwayEnvironment::observe_normalised(std::span<float> out) const {
-  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  mthrl::driving::check_observation_buffer(out.size(), spec_, "highway");
   if (config_.observation == ObservationModel::kPaper) {
     mthrl::driving::normalise_paper_observation(
         mthrl::driving::paper_observation(scene_, config_.paper_observation), scene_,

@@ -1,6 +1,7 @@
 #pragma once
-// The action of the driving envs (highway, highd): [steering (rad), acceleration (m/s^2)] in
-// physical units, bounded by a box symmetric about zero.
+// What the driving envs (highway, highd) share at the Env interface: the action [steering (rad),
+// acceleration (m/s^2)] in physical units, bounded by a box symmetric about zero; their EnvSpec;
+// the check of observation buffers.
 
 #include <span>
 
@@ -28,8 +29,14 @@ inline KeyTable<ActionBox> action_box_keys() {
   };
 }
 
-// The action part of an EnvSpec: bounds and names ("steering", "acceleration").
-MTHRL_API void set_action_spec(const ActionBox& box, EnvSpec* spec);
+// The EnvSpec of a driving env: the action's bounds and names ("steering", "acceleration"), a
+// control period of 1 / policy_frequency, `duration` as the time limit.
+MTHRL_API EnvSpec driving_env_spec(const ActionBox& box, std::size_t observation_size,
+                                   int policy_frequency, double duration);
+
+// Throws std::invalid_argument, naming `env`, when an observation buffer of `size` values does
+// not hold the spec's observation.
+MTHRL_API void check_observation_buffer(std::size_t size, const EnvSpec& spec, const char* env);
 
 // The command of an action, clipped to the box. Throws std::invalid_argument, naming `env`, for
 // an action that is not of size 2 or not finite.
