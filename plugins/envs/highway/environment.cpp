@@ -8,31 +8,19 @@
 #include "highway_env_reward.hpp"
 #include "kinematics_observation.hpp"
 #include "mthrl/driving/math.hpp"
-#include "paper_observation.hpp"
-#include "paper_reward.hpp"
+#include "mthrl/driving/paper_observation.hpp"
+#include "mthrl/driving/paper_reward.hpp"
 #include "spawn.hpp"
 
 namespace highway {
 namespace {
 
 mthrl::EnvSpec make_spec(const HighwayConfig& c) {
-  mthrl::EnvSpec spec;
-  spec.observation_size = c.observation == ObservationModel::kPaper
-                              ? kPaperObservationSize
-                              : kKinematicsRows * kKinematicsFeatures;
-  spec.action.low = {-c.max_steering, -c.max_acceleration};
-  spec.action.high = {c.max_steering, c.max_acceleration};
-  spec.action_names = {"steering", "acceleration"};
-  spec.control_period = 1.0 / c.policy_frequency;
-  spec.max_episode_time = c.duration;
-  return spec;
-}
-
-void check_size(std::size_t got, std::size_t want, const char* what) {
-  if (got != want) {
-    throw std::invalid_argument(std::string("highway: ") + what + " has size " +
-                                std::to_string(got) + ", expected " + std::to_string(want));
-  }
+  return mthrl::driving::driving_env_spec(c.action,
+                                          c.observation == ObservationModel::kPaper
+                                              ? mthrl::driving::kPaperObservationSize
+                                              : kKinematicsRows * kKinematicsFeatures,
+                                          c.policy_frequency, c.duration);
 }
 
 }  // namespace
@@ -64,17 +52,8 @@ void HighwayEnvironment::reset(std::uint64_t seed) {
 }
 
 mthrl::StepResult HighwayEnvironment::step(std::span<const double> action) {
-  check_size(action.size(), 2, "the action");
-  for (double a : action) {
-    if (!std::isfinite(a)) {
-      throw std::invalid_argument("highway: the action [" + std::to_string(action[0]) + ", " +
-                                  std::to_string(action[1]) + "] is not finite");
-    }
-  }
-  using mthrl::driving::clip;
-  const mthrl::driving::BicycleCommand command{
-      clip(action[1], -config_.max_acceleration, config_.max_acceleration),
-      clip(action[0], -config_.max_steering, config_.max_steering)};
+  const mthrl::driving::BicycleCommand command =
+      mthrl::driving::action_command(action, config_.action, "highway");
   clock_.step(sim_, command);
   ++steps_;
   scene_.refresh(clock_.time());
@@ -109,20 +88,21 @@ double HighwayEnvironment::reward(const mthrl::driving::BicycleCommand& command)
   if (config_.reward == RewardModel::kHighwayEnv) {
     return highway_env_reward(sim_, config_.highway_env_reward).reward;
   }
-  PaperRewardInput in;
+  mthrl::driving::PaperRewardInput in;
   in.violation = scene_.violation().any();
   in.speed = sim_.vehicle(0).speed;
   in.steering = command.steering;
   in.acceleration = command.acceleration;
   in.last_steering = last_command_.steering;
   in.last_acceleration = last_command_.acceleration;
-  return paper_reward(config_.paper_reward, in);
+  return mthrl::driving::paper_reward(config_.paper_reward, in);
 }
 
 void HighwayEnvironment::observe(std::span<double> out) const {
-  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  mthrl::driving::check_observation_buffer(out.size(), spec_, "highway");
   if (config_.observation == ObservationModel::kPaper) {
-    const PaperObservation obs = paper_observation(sim_, config_.paper_observation);
+    const mthrl::driving::PaperObservation obs =
+        mthrl::driving::paper_observation(scene_, config_.paper_observation);
     std::copy(obs.begin(), obs.end(), out.begin());
   } else {
     // The Kinematics observation is defined normalised (float32), as in highway-env.
@@ -132,10 +112,11 @@ void HighwayEnvironment::observe(std::span<double> out) const {
 }
 
 void HighwayEnvironment::observe_normalised(std::span<float> out) const {
-  check_size(out.size(), spec_.observation_size, "the observation buffer");
+  mthrl::driving::check_observation_buffer(out.size(), spec_, "highway");
   if (config_.observation == ObservationModel::kPaper) {
-    normalise_paper_observation(paper_observation(sim_, config_.paper_observation), sim_.road(),
-                                config_.paper_observation, out);
+    mthrl::driving::normalise_paper_observation(
+        mthrl::driving::paper_observation(scene_, config_.paper_observation), scene_,
+        config_.road_length, config_.paper_observation, out);
   } else {
     const KinematicsObservation obs = kinematics_observation(sim_);
     std::copy(obs.begin(), obs.end(), out.begin());

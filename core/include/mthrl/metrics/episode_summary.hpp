@@ -76,6 +76,11 @@ struct EpisodeSummary {
   MTHRL_API double value(Metric m) const;
   // Sets the column `m` (steps rounded to the nearest integer), the inverse of value().
   MTHRL_API void set(Metric m, double v);
+  // A sum over the episode per 100 s of its driving (0 for an episode of no time): compares the
+  // sums of episodes of other lengths (highD replay's 15-30 s with the highway env's 100 s).
+  double per_100s(double sum) const { return time_s > 0 ? sum * 100 / time_s : 0; }
+  // Collisions in the episode (CR_step x steps, a count).
+  double collisions() const { return cr_step * static_cast<double>(steps); }
 };
 
 }  // namespace mthrl::metrics
