@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -92,6 +93,40 @@ TEST(Eval, StepsRecordWhatTheSafetyModuleDid) {
   for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
   ASSERT_EQ(cells.size(), 19u);
   EXPECT_GT(std::stod(cells[15]), 0.0) << steps[1];
+}
+
+// The number of steps in a trace: its step objects each start with {"t":.
+std::size_t trace_steps(const std::string& json) {
+  std::size_t n = 0;
+  for (std::size_t at = json.find("{\"t\":"); at != std::string::npos;
+       at = json.find("{\"t\":", at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+TEST(Eval, RecordsTheFirstEpisodesAsTraces) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path dir = testing::scratch_dir("run") / "run";
+  ASSERT_EQ(train("mthrl_hs", dir).status, 0);
+  const std::filesystem::path out = testing::scratch_dir("test") / "out";
+  const HostRun eval = run_host({"eval", dir.string(), "--episodes", "2", "--record", "1", "--out",
+                                 out.string(), "--set", "env.duration=10"});
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "traces" / "episode_1.json"));
+  const std::string json = read(out / "traces" / "episode_0.json");
+  EXPECT_THAT(json, StartsWith("{\"format\":\"mthrl-trace\",\"version\":1,"));
+  // One step object per step of the episode (episodes.csv: episode, seed, ..., steps).
+  const std::vector<std::string> rows = lines(read(out / "episodes.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  std::vector<std::string> header, row;
+  std::istringstream h(rows[0]), r(rows[1]);
+  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  for (std::string cell; std::getline(r, cell, ',');) row.push_back(cell);
+  const auto steps = std::find(header.begin(), header.end(), "steps") - header.begin();
+  EXPECT_EQ(trace_steps(json), std::stoul(row[static_cast<std::size_t>(steps)]));
+  EXPECT_THAT(json, HasSubstr("\"path\":[["));  // the hierarchy's guidance is drawn
+  EXPECT_EQ(run_host({"eval", dir.string(), "--record", "-1", "--out", out.string()}).status, 2);
 }
 
 TEST(Eval, ARuleConfigEvaluatesWithoutTraining) {
@@ -204,8 +239,8 @@ TEST(Eval, OnHighdReplayWithEnvHighd) {
   tracks.replace(tracks.find("\n", tracks.find("\n") + 1) - 1, 1, "9");  // row 2's laneId
   std::ofstream(data / "01_tracks.csv") << tracks;
   const std::string env = "env={plugin: highd, path: " + data.string() + "}";
-  EXPECT_EQ(run_host({"validate", config("idm_stanley"), "--set", env}).status, 0);
-  const HostRun bad = run_host({"eval", config("idm_stanley"), "--env", "highd", "--set",
+  EXPECT_EQ(run_host({"validate", shipped_config("idm_stanley"), "--set", env}).status, 0);
+  const HostRun bad = run_host({"eval", shipped_config("idm_stanley"), "--env", "highd", "--set",
                                 "env.path=" + data.string(), "--out", (dir / "bad").string()});
   EXPECT_EQ(bad.status, 2);
   EXPECT_THAT(bad.err, HasSubstr("01_tracks.csv: row 2, column 25: laneId 9"));

@@ -84,7 +84,8 @@ TEST(EpisodeLogTest, ReadsBackWhatItWroteExactly) {
 }
 
 TEST(EpisodeLogTest, ReadingAMalformedLogNamesTheLine) {
-  const std::string header = "episode,seed," + csv_columns() + "\n";
+  const std::string header =
+      "episode,seed," + csv_columns() + ",TR_100s,TLC_100s,collisions_100s\n";
   const auto error = [](const std::string& text) {
     try {
       EpisodeLog::parse_csv(text, "e.csv");
@@ -95,8 +96,10 @@ TEST(EpisodeLogTest, ReadingAMalformedLogNamesTheLine) {
   };
   EXPECT_EQ(error(""), "e.csv: empty, not an episodes.csv");
   EXPECT_EQ(error("episode,seed,TR\n"), "e.csv:1: not the header of episodes.csv");
-  EXPECT_EQ(error(header + "0,1,2\n"), "e.csv:2: 3 fields, expected 19");
-  EXPECT_EQ(error(header + "0,1,x,0,0,0,0,0,0,0,0,0,0,1,0.1,0,0,0,0\n"),
+  EXPECT_EQ(error(header + "0,1,2\n"), "e.csv:2: 3 fields, expected 22");
+  EXPECT_EQ(error(header + "0,1,x,0,0,0,0,0,0,0,0,0,0,1,0.1,0,0,0,0,0,0,0\n"),
+            "e.csv:2: not a row of numbers");
+  EXPECT_EQ(error(header + "0,1,0,0,0,0,0,0,0,0,0,0,0,1,0.1,0,0,0,0,0,0,y\n"),
             "e.csv:2: not a row of numbers");
   EXPECT_EQ(EpisodeLog::parse_csv(header, "e.csv").rows().size(), 0u);
 }

@@ -14,6 +14,18 @@
 namespace mthrl::metrics {
 namespace {
 
+// The derived columns after the metrics: sums per 100 s of driving, recomputed from the metrics
+// (and so not read back).
+constexpr const char* kPer100sColumns = "TR_100s,TLC_100s,collisions_100s";
+constexpr std::size_t kPer100sCount = 3;
+
+std::string per_100s_values(const EpisodeSummary& s) {
+  return detail::exact(s.per_100s(s.tr)) + ',' + detail::exact(s.per_100s(s.tlc)) + ',' +
+         detail::exact(s.per_100s(s.collisions()));
+}
+
+std::string header() { return "episode,seed," + csv_columns() + ',' + kPer100sColumns; }
+
 // Reads the whole of `field` into out; from_chars reads back exactly what fmt's "{}" wrote.
 template <class T>
 bool parse_field(std::string_view field, T& out) {
@@ -30,9 +42,10 @@ EpisodeRow parse_row(std::string_view line, const std::string& where) {
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
-  if (fields.size() != 2 + kEpisodeColumns.size()) {
-    throw std::runtime_error(fmt::format("{}: {} fields, expected {}", where, fields.size(),
-                                         2 + kEpisodeColumns.size()));
+  const std::size_t expected = 2 + kEpisodeColumns.size() + kPer100sCount;
+  if (fields.size() != expected) {
+    throw std::runtime_error(
+        fmt::format("{}: {} fields, expected {}", where, fields.size(), expected));
   }
   EpisodeRow row;
   bool ok = parse_field(fields[0], row.episode) && parse_field(fields[1], row.seed);
@@ -40,6 +53,10 @@ EpisodeRow parse_row(std::string_view line, const std::string& where) {
     double v = 0;
     ok = parse_field(fields[2 + k], v);
     row.summary.set(kEpisodeColumns[k], v);
+  }
+  for (std::size_t k = expected - kPer100sCount; ok && k < expected; ++k) {
+    double derived = 0;
+    ok = parse_field(fields[k], derived);
   }
   if (!ok) throw std::runtime_error(fmt::format("{}: not a row of numbers", where));
   return row;
@@ -65,17 +82,6 @@ std::string csv_values(const EpisodeSummary& s) {
   return text;
 }
 
-namespace {
-
-constexpr const char* kPer100sColumns = "TR_100s,TLC_100s,collisions_100s";
-
-std::string per_100s_values(const EpisodeSummary& s) {
-  return detail::exact(s.per_100s(s.tr)) + ',' + detail::exact(s.per_100s(s.tlc)) + ',' +
-         detail::exact(s.per_100s(s.collisions()));
-}
-
-}  // namespace
-
 void EpisodeLog::add(std::int64_t episode, std::uint64_t seed, const EpisodeSummary& summary) {
   rows_.push_back({.episode = episode, .seed = seed, .summary = summary});
 }
@@ -88,7 +94,7 @@ std::vector<EpisodeSummary> EpisodeLog::summaries() const {
 }
 
 std::string EpisodeLog::csv() const {
-  std::string text = "episode,seed," + csv_columns() + ',' + kPer100sColumns + '\n';
+  std::string text = header() + '\n';
   for (const EpisodeRow& r : rows_) {
     text += std::to_string(r.episode) + ',' + std::to_string(r.seed) + ',' + csv_values(r.summary) +
             ',' + per_100s_values(r.summary) + '\n';
@@ -101,7 +107,6 @@ void EpisodeLog::write_csv(const std::filesystem::path& path) const {
 }
 
 EpisodeLog EpisodeLog::parse_csv(std::string_view text, const std::string& origin) {
-  const std::string header = "episode,seed," + csv_columns();
   EpisodeLog log;
   int number = 0;
   for (std::size_t start = 0; start < text.size();) {
@@ -111,7 +116,7 @@ EpisodeLog EpisodeLog::parse_csv(std::string_view text, const std::string& origi
     start = end + 1;
     const std::string where = fmt::format("{}:{}", origin, ++number);
     if (number == 1) {
-      if (line != header) throw std::runtime_error(where + ": not the header of episodes.csv");
+      if (line != header()) throw std::runtime_error(where + ": not the header of episodes.csv");
       continue;
     }
     const EpisodeRow row = parse_row(line, where);
