@@ -15,6 +15,7 @@ set(core_sources
     src/param_layout.cpp
     src/plugin.cpp
     src/io/atomic_file.cpp
+    src/io/json.cpp
     src/handshake_check.cpp
     src/registry.cpp
     src/scene.cpp)
@@ -55,13 +56,21 @@ add_custom_target(mthrl_build_commit
   BYPRODUCTS ${mthrl_build_commit_source}
   COMMENT "Recording the build's commit")
 
+# The replay page of `mthrl view`, compiled in from its HTML (reconfigured when it changes).
+set(mthrl_viewer_page_source ${PROJECT_BINARY_DIR}/generated/viewer_page.cpp)
+file(READ host/viewer/replay.html MTHRL_VIEWER_PAGE)
+configure_file(host/viewer/viewer_page.cpp.in ${mthrl_viewer_page_source} @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS host/viewer/replay.html)
+
 add_executable(mthrl host/main.cpp host/cli_eval.cpp host/cli_plugins.cpp host/cli_train.cpp
                      host/cli_validate.cpp host/cli_sweep.cpp host/host_context.cpp
                      host/run_setup.cpp host/child_process.cpp host/sweep_file.cpp
                      host/sweep_plan.cpp host/sweep_run.cpp host/sweep_progress.cpp
-                     host/sweep_workers.cpp host/sweep_aggregate.cpp ${mthrl_build_commit_source})
+                     host/sweep_workers.cpp host/sweep_aggregate.cpp host/cli_view.cpp
+                     ${mthrl_viewer_page_source} ${mthrl_build_commit_source})
 add_dependencies(mthrl mthrl_build_commit)
 target_link_libraries(mthrl PRIVATE mthrl::core CLI11::CLI11)
+target_include_directories(mthrl PRIVATE host)  # the generated page includes viewer/...
 # The Open MPI backend of `mthrl sweep`, when MPI was found.
 if(MPI_CXX_FOUND)
   target_sources(mthrl PRIVATE host/sweep_mpi.cpp)

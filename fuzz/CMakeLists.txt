@@ -8,16 +8,25 @@ endif()
 set(MTHRL_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz ctest entry runs")
 
 set(sanitizers -fsanitize=fuzzer,address,undefined)
-add_executable(highd_reader_fuzz highd_reader_fuzz.cpp
-  ${PROJECT_SOURCE_DIR}/core/src/highd/csv_cursor.cpp ${PROJECT_SOURCE_DIR}/core/src/highd/reader.cpp
-  ${PROJECT_SOURCE_DIR}/core/src/highd/geometry.cpp)
-target_include_directories(highd_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
-target_compile_features(highd_reader_fuzz PRIVATE cxx_std_20)
-target_compile_options(highd_reader_fuzz PRIVATE ${sanitizers} -g -O1)
-target_link_options(highd_reader_fuzz PRIVATE ${sanitizers})
-target_link_libraries(highd_reader_fuzz PRIVATE fmt::fmt)
-set_target_properties(highd_reader_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 
-set(corpus ${PROJECT_BINARY_DIR}/fuzz/corpus/highd_reader)
-add_test(NAME fuzz.highd_reader
-         COMMAND sh -c "mkdir -p '${corpus}' && cp -n '${CMAKE_CURRENT_SOURCE_DIR}'/corpus/highd_reader/* '${corpus}'/ ; exec '$<TARGET_FILE:highd_reader_fuzz>' -max_total_time=${MTHRL_FUZZ_SECONDS} -timeout=10 '${corpus}'")
+# mthrl_add_fuzz_target(NAME SOURCES src...): the target NAME_fuzz from NAME_fuzz.cpp and the
+# sources it fuzzes, and its ctest entry fuzz.NAME over fuzz/corpus/NAME/.
+function(mthrl_add_fuzz_target NAME)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  set(target ${NAME}_fuzz)
+  add_executable(${target} ${target}.cpp ${ARG_SOURCES})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  target_compile_options(${target} PRIVATE ${sanitizers} -g -O1)
+  target_link_options(${target} PRIVATE ${sanitizers})
+  target_link_libraries(${target} PRIVATE fmt::fmt)
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+  set(corpus ${PROJECT_BINARY_DIR}/fuzz/corpus/${NAME})
+  add_test(NAME fuzz.${NAME}
+           COMMAND sh -c "mkdir -p '${corpus}' && cp -n '${CMAKE_CURRENT_SOURCE_DIR}'/corpus/${NAME}/* '${corpus}'/ ; exec '$<TARGET_FILE:${target}>' -max_total_time=${MTHRL_FUZZ_SECONDS} -timeout=10 '${corpus}'")
+endfunction()
+
+set(core ${PROJECT_SOURCE_DIR}/core/src)
+mthrl_add_fuzz_target(highd_reader
+  SOURCES ${core}/highd/csv_cursor.cpp ${core}/highd/reader.cpp ${core}/highd/geometry.cpp)
+mthrl_add_fuzz_target(trace_reader SOURCES ${core}/io/json.cpp ${core}/trace/trace_reader.cpp)

@@ -9,6 +9,7 @@ packages=(
   libboost-dev libeigen3-dev libyaml-cpp-dev libfmt-dev libceres-dev
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
+  chromium  # the headless test of `mthrl view`'s replay page
   clang libclang-rt-14-dev  # the opt-in fuzz targets (MTHRL_FUZZ, tools/run-fuzz.sh): libFuzzer
 )
 

@@ -62,6 +62,8 @@ int run(int argc, char** argv) {
   verbs.emplace_back(app.get_subcommand("eval"), std::move(eval));
   Handler sweep = add_sweep_verb(app, context);
   verbs.emplace_back(app.get_subcommand("sweep"), std::move(sweep));
+  Handler view = add_view_verb(app, context);
+  verbs.emplace_back(app.get_subcommand("view"), std::move(view));
   for (auto& verb : add_plugin_verbs(app, context)) verbs.push_back(std::move(verb));
 
   reject_unknown_verb(app, search.verb);

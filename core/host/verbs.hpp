@@ -21,11 +21,14 @@ Handler add_validate_verb(CLI::App& app, HostContext& context);
 Handler add_train_verb(CLI::App& app, HostContext& context);
 
 // `mthrl eval RUN_DIR|CONFIG [--episodes N] [--env NAME] [--set KEY=VALUE]... [--out DIR]
-// [--seed-base N]`.
+// [--seed-base N] [--record N]`.
 Handler add_eval_verb(CLI::App& app, HostContext& context);
 
 // `mthrl sweep SWEEP [--out DIR] [--workers N] [--list | --index I | --aggregate]`.
 Handler add_sweep_verb(CLI::App& app, HostContext& context);
+
+// `mthrl view TRACE [-o OUT.html]`.
+Handler add_view_verb(CLI::App& app, HostContext& context);
 
 // One subcommand per PluginCommand of the discovered plugins (e.g. `mthrl highway-replay`); the
 // arguments after the verb are passed through untouched.
