@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "mthrl/trace/trace_recorder.hpp"
+#include "mthrl/trace/trace_format.hpp"
 
 namespace mthrl::trace {
 

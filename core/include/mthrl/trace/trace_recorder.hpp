@@ -24,10 +24,9 @@
 #include "mthrl/metrics/episode_metrics.hpp"
 #include "mthrl/metrics/episode_summary.hpp"
 #include "mthrl/scene.hpp"
+#include "mthrl/trace/trace_format.hpp"
 
 namespace mthrl::trace {
-
-inline constexpr int kTraceVersion = 1;
 
 class MTHRL_API TraceRecorder {
  public:
