@@ -29,4 +29,5 @@ endfunction()
 set(core ${PROJECT_SOURCE_DIR}/core/src)
 mthrl_add_fuzz_target(highd_reader
   SOURCES ${core}/highd/csv_cursor.cpp ${core}/highd/reader.cpp ${core}/highd/geometry.cpp)
-mthrl_add_fuzz_target(trace_reader SOURCES ${core}/io/json.cpp ${core}/trace/trace_reader.cpp)
+mthrl_add_fuzz_target(trace_reader
+  SOURCES ${core}/io/json.cpp ${core}/io/read_file.cpp ${core}/trace/trace_reader.cpp)

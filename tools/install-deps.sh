@@ -10,6 +10,7 @@ packages=(
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   chromium  # the headless test of `mthrl view`'s replay page
+  gnuplot-nox  # `mthrl plot`
   clang libclang-rt-14-dev  # the opt-in fuzz targets (MTHRL_FUZZ, tools/run-fuzz.sh): libFuzzer
 )
 

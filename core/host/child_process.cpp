@@ -27,11 +27,10 @@ class FileActions {
   posix_spawn_file_actions_t actions_;
 };
 
-}  // namespace
-
-int run_self(const std::vector<std::string>& args, const std::filesystem::path& log) {
+// Starts `program` (looked up on PATH when search_path) as `name` with `args`, and waits for it.
+int spawn_and_wait(const char* program, bool search_path, std::string name,
+                   const std::vector<std::string>& args, const std::filesystem::path& log) {
   std::vector<char*> argv;
-  std::string name = "mthrl";
   argv.push_back(name.data());
   std::vector<std::string> copies = args;
   for (std::string& arg : copies) argv.push_back(arg.data());
@@ -44,16 +43,28 @@ int run_self(const std::vector<std::string>& args, const std::filesystem::path& 
                                    O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = 0;
-  const int error =
-      posix_spawn(&pid, "/proc/self/exe", actions.get(), nullptr, argv.data(), environ);
+  const int error = search_path
+                        ? posix_spawnp(&pid, program, actions.get(), nullptr, argv.data(), environ)
+                        : posix_spawn(&pid, program, actions.get(), nullptr, argv.data(), environ);
   if (error != 0) {
-    throw std::runtime_error(fmt::format("cannot start mthrl: {}", std::strerror(error)));
+    throw std::runtime_error(fmt::format("cannot start {}: {}", name, std::strerror(error)));
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw std::runtime_error(fmt::format("waitpid: {}", std::strerror(errno)));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+}  // namespace
+
+int run_self(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  return spawn_and_wait("/proc/self/exe", false, "mthrl", args, log);
+}
+
+int run_program(const std::string& program, const std::vector<std::string>& args,
+                const std::filesystem::path& log) {
+  return spawn_and_wait(program.c_str(), true, program, args, log);
 }
 
 }  // namespace mthrl::host

@@ -1,6 +1,7 @@
 #pragma once
 // Runs this same `mthrl` executable as a child process: a sweep's runs are `mthrl train` and
-// `mthrl eval` of their own, so that a run that crashes takes nothing else down with it.
+// `mthrl eval` of their own, so that a run that crashes takes nothing else down with it. Also
+// runs the helper programs the host drives (gnuplot).
 
 #include <filesystem>
 #include <string>
@@ -12,5 +13,9 @@ namespace mthrl::host {
 // to `log`, and waits for it. Returns its exit status, or 128 + the signal that killed it.
 // Throws std::runtime_error when it cannot be started.
 int run_self(const std::vector<std::string>& args, const std::filesystem::path& log);
+
+// The same for another program, found on PATH (gnuplot for `mthrl plot`).
+int run_program(const std::string& program, const std::vector<std::string>& args,
+                const std::filesystem::path& log);
 
 }  // namespace mthrl::host

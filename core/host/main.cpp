@@ -64,6 +64,8 @@ int run(int argc, char** argv) {
   verbs.emplace_back(app.get_subcommand("sweep"), std::move(sweep));
   Handler view = add_view_verb(app, context);
   verbs.emplace_back(app.get_subcommand("view"), std::move(view));
+  Handler plot = add_plot_verb(app, context);
+  verbs.emplace_back(app.get_subcommand("plot"), std::move(plot));
   for (auto& verb : add_plugin_verbs(app, context)) verbs.push_back(std::move(verb));
 
   reject_unknown_verb(app, search.verb);

@@ -30,6 +30,9 @@ Handler add_sweep_verb(CLI::App& app, HostContext& context);
 // `mthrl view TRACE [-o OUT.html]`.
 Handler add_view_verb(CLI::App& app, HostContext& context);
 
+// `mthrl plot RUN_DIR|SWEEP_DIR [--out DIR] [--window N]`.
+Handler add_plot_verb(CLI::App& app, HostContext& context);
+
 // One subcommand per PluginCommand of the discovered plugins (e.g. `mthrl highway-replay`); the
 // arguments after the verb are passed through untouched.
 std::vector<std::pair<CLI::App*, Handler>> add_plugin_verbs(CLI::App& app, HostContext& context);

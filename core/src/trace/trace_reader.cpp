@@ -3,12 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
+#include "mthrl/io/read_file.hpp"
 #include "mthrl/trace/trace_format.hpp"
 
 namespace mthrl::trace {
@@ -158,34 +157,14 @@ Trace parse_trace(std::string_view text, std::string_view origin, const io::Json
   return t;
 }
 
-namespace {
-
-// The file's bytes, refused before reading when there are more than the limit.
-std::string read_bounded(const std::filesystem::path& path, const io::JsonLimits& limits) {
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (error) throw std::runtime_error(fmt::format("{}: {}", path.string(), error.message()));
-  if (size > limits.max_bytes) {
-    throw std::runtime_error(
-        fmt::format("{}: {} bytes exceeds the limit of {}", path.string(), size, limits.max_bytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot be read", path.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-}  // namespace
-
 std::string read_trace_text(const std::filesystem::path& path, const io::JsonLimits& limits) {
-  std::string text = read_bounded(path, limits);
+  std::string text = io::read_file_bounded(path, limits.max_bytes);
   parse_trace(text, path.string(), limits);
   return text;
 }
 
 Trace read_trace(const std::filesystem::path& path, const io::JsonLimits& limits) {
-  return parse_trace(read_bounded(path, limits), path.string(), limits);
+  return parse_trace(io::read_file_bounded(path, limits.max_bytes), path.string(), limits);
 }
 
 }  // namespace mthrl::trace

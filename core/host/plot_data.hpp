@@ -1,0 +1,42 @@
+#pragma once
+// The data of `mthrl plot`'s figures, from a run directory or a sweep's: the training curves of
+// Fig. 3 (progress.csv), the joint distributions of Figs. 4-5 and the TTC distributions of Fig. 6
+// (the test episodes' steps.csv). Each figure's data goes to a whitespace-separated .dat file
+// that its gnuplot script reads.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mthrl::host::plot {
+
+// The runs of one method (a sweep's rows; one run for a run directory).
+struct MethodRuns {
+  std::string method;
+  std::vector<std::filesystem::path> runs;
+};
+
+// `dir` is a run directory (run.yaml) or a sweep directory (runs/*/run.yaml, grouped by method
+// in the order of their names). Throws std::invalid_argument when it is neither.
+std::vector<MethodRuns> find_runs(const std::filesystem::path& dir);
+
+// Fig. 3: per training episode, the TR of each run averaged over the last `window` episodes,
+// then the mean, minimum and maximum over the method's runs (the seed band), as rows
+// "episode mean min max" (episodes that every run reached). False when no run has a
+// progress.csv with a row.
+bool write_training_curve(const MethodRuns& m, int window, const std::filesystem::path& out);
+
+// A 2-D histogram of two columns of the test steps of the method's runs: rows "x y percent"
+// at the bins' centres, over [lo, hi) x [lo, hi) in `bins` x `bins` cells; values outside go
+// to the edge cells. False when no run has test/steps.csv.
+struct Axis {
+  const char* column;
+  double lo, hi;
+};
+bool write_joint_histogram(const MethodRuns& m, Axis x, Axis y, int bins,
+                           const std::filesystem::path& out);
+
+// Fig. 6: the steps' TTC_C and TTC_T, one row "ttc_c ttc_t" per test step. False without steps.
+bool write_ttc(const MethodRuns& m, const std::filesystem::path& out);
+
+}  // namespace mthrl::host::plot

@@ -1,0 +1,89 @@
+// `mthrl plot`: the paper's Figs. 3-6 of a trained and evaluated run, and of a sweep directory,
+// as PNG and SVG through gnuplot (Debian's gnuplot-nox, which tools/install-deps.sh installs).
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "support/host_run.hpp"
+#include "support/test_paths.hpp"
+
+namespace mthrl {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::HostRun;
+using testing::lines;
+using testing::read;
+using testing::run_host;
+using testing::shipped_config;
+
+constexpr bool kAllPlugins = MTHRL_ALL_PLUGINS;
+
+// A run of MTHRL-H trained for 3 short episodes and tested on 1.
+std::filesystem::path evaluated_run(const std::filesystem::path& dir, const std::string& seed) {
+  const HostRun train = run_host({"train", shipped_config("mthrl_h"), "--run-dir", dir.string(),
+                                  "--set", "runner.episodes=3", "--set", "runner.eval_every=0",
+                                  "--set", "env.duration=10", "--set", "runner.seed=" + seed});
+  EXPECT_EQ(train.status, 0) << train.err;
+  const HostRun eval =
+      run_host({"eval", dir.string(), "--episodes", "1", "--set", "env.duration=10"});
+  EXPECT_EQ(eval.status, 0) << eval.err;
+  return dir;
+}
+
+const char* const kFigures[] = {"fig3_training", "fig4_acceleration_speed", "fig5_steering_cdd",
+                                "fig6_ttc"};
+
+void expect_figures(const std::filesystem::path& plots) {
+  for (const char* name : kFigures) {
+    const std::string png = read(plots / (std::string(name) + ".png"));
+    ASSERT_GT(png.size(), 1000u) << name;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << name;
+    EXPECT_THAT(read(plots / (std::string(name) + ".svg")), HasSubstr("<svg")) << name;
+    EXPECT_TRUE(std::filesystem::exists(plots / "data" / (std::string(name) + ".gp"))) << name;
+  }
+}
+
+TEST(Plot, DrawsFigs3To6OfARun) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path run = evaluated_run(testing::scratch_dir("run") / "run", "1");
+  const HostRun plot = run_host({"plot", run.string(), "--window", "2"});
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  EXPECT_EQ(lines(plot.out).size(), 8u) << plot.out;
+  expect_figures(run / "plots");
+  // The training curve: a moving average of 2 over the 3 episodes, one run, so no band.
+  const std::vector<std::string> curve = lines(read(run / "plots" / "data" / "training_0.dat"));
+  ASSERT_EQ(curve.size(), 4u);
+  std::istringstream row(curve[2]);
+  double episode = 0, mean = 0, lo = 0, hi = 0;
+  row >> episode >> mean >> lo >> hi;
+  EXPECT_EQ(episode, 2);
+  EXPECT_EQ(lo, mean);
+  EXPECT_EQ(hi, mean);
+}
+
+TEST(Plot, DrawsOneCurveWithASeedBandPerMethodOfASweep) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path sweep = testing::scratch_dir("sweep");
+  evaluated_run(sweep / "runs" / "mthrl_h-s0", "0");
+  evaluated_run(sweep / "runs" / "mthrl_h-s1", "1");
+  const std::filesystem::path out = testing::scratch_dir("plots") / "figures";
+  const HostRun plot = run_host({"plot", sweep.string(), "--out", out.string()});
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  expect_figures(out);
+  EXPECT_FALSE(std::filesystem::exists(out / "data" / "training_1.dat"));  // one method
+  EXPECT_THAT(read(out / "data" / "fig3_training.gp"), HasSubstr("title \"mthrl_h\""));
+}
+
+TEST(Plot, RefusesADirectoryWithNothingToPlot) {
+  const std::filesystem::path dir = testing::scratch_dir("empty");
+  const HostRun plot = run_host({"plot", dir.string()});
+  EXPECT_EQ(plot.status, 2);
+  EXPECT_THAT(plot.err, HasSubstr("neither a run directory (run.yaml) nor a sweep directory"));
+  EXPECT_EQ(lines(plot.err).size(), 1u);
+}
+
+}  // namespace
+}  // namespace mthrl
