@@ -66,6 +66,8 @@ int run(int argc, char** argv) {
   verbs.emplace_back(app.get_subcommand("view"), std::move(view));
   Handler plot = add_plot_verb(app, context);
   verbs.emplace_back(app.get_subcommand("plot"), std::move(plot));
+  Handler tensorboard = add_tensorboard_verb(app, context);
+  verbs.emplace_back(app.get_subcommand("tensorboard"), std::move(tensorboard));
   for (auto& verb : add_plugin_verbs(app, context)) verbs.push_back(std::move(verb));
 
   reject_unknown_verb(app, search.verb);

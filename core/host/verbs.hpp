@@ -33,6 +33,9 @@ Handler add_view_verb(CLI::App& app, HostContext& context);
 // `mthrl plot RUN_DIR|SWEEP_DIR [--out DIR] [--window N]`.
 Handler add_plot_verb(CLI::App& app, HostContext& context);
 
+// `mthrl tensorboard RUN_DIR|SWEEP_DIR [--out DIR]`.
+Handler add_tensorboard_verb(CLI::App& app, HostContext& context);
+
 // One subcommand per PluginCommand of the discovered plugins (e.g. `mthrl highway-replay`); the
 // arguments after the verb are passed through untouched.
 std::vector<std::pair<CLI::App*, Handler>> add_plugin_verbs(CLI::App& app, HostContext& context);

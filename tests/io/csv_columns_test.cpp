@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "mthrl/io/read_file.hpp"
@@ -30,6 +31,13 @@ TEST(CsvColumns, PicksColumnsByNameInAnyOrder) {
   EXPECT_EQ(c.at("episode"), (std::vector<double>{1, 2, 3}));
   EXPECT_THROW(c.at("seed"), std::out_of_range);
   EXPECT_EQ(parse_csv_columns("a,b\n", "p.csv", {"b"}).rows(), 0u);
+}
+
+TEST(CsvColumns, ReadsEveryColumnWhenNoneIsNamedAndEmptyFieldsAsNaNWhenAsked) {
+  const CsvColumns c = parse_csv_columns("e,loss\n1,\n2,0.5\n", "p.csv", {}, EmptyField::kNaN);
+  EXPECT_EQ(c.names(), (std::vector<std::string>{"e", "loss"}));
+  EXPECT_TRUE(std::isnan(c.at("loss")[0]));
+  EXPECT_EQ(c.at("loss")[1], 0.5);
 }
 
 TEST(CsvColumns, NamesTheFileTheLineAndTheColumnOfAProblem) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <limits>
 #include <stdexcept>
 #include <system_error>
 
@@ -25,6 +26,12 @@ std::vector<std::string_view> split(std::string_view line) {
 
 }  // namespace
 
+std::vector<std::string> CsvColumns::names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, values] : columns_) out.push_back(name);
+  return out;
+}
+
 const std::vector<double>& CsvColumns::at(std::string_view name) const {
   for (const auto& [n, values] : columns_) {
     if (n == name) return values;
@@ -33,7 +40,7 @@ const std::vector<double>& CsvColumns::at(std::string_view name) const {
 }
 
 CsvColumns parse_csv_columns(std::string_view text, std::string_view origin,
-                             const std::vector<std::string>& names) {
+                             std::vector<std::string> names, EmptyField empty) {
   CsvColumns out;
   std::vector<std::size_t> index;  // of each picked name in the header
   std::size_t header_fields = 0;
@@ -48,6 +55,7 @@ CsvColumns parse_csv_columns(std::string_view text, std::string_view origin,
     const std::vector<std::string_view> fields = split(line);
     if (line_number == 1) {
       header_fields = fields.size();
+      if (names.empty()) names.assign(fields.begin(), fields.end());
       for (const std::string& name : names) {
         std::size_t k = 0;
         while (k < fields.size() && fields[k] != name) ++k;
@@ -66,6 +74,10 @@ CsvColumns parse_csv_columns(std::string_view text, std::string_view origin,
     }
     for (std::size_t c = 0; c < index.size(); ++c) {
       const std::string_view field = fields[index[c]];
+      if (field.empty() && empty == EmptyField::kNaN) {
+        out.columns_[c].second.push_back(std::numeric_limits<double>::quiet_NaN());
+        continue;
+      }
       double value = 0;
       const auto [stop, error] = std::from_chars(field.data(), field.data() + field.size(), value);
       if (error != std::errc() || stop != field.data() + field.size() || field.empty()) {
@@ -79,9 +91,10 @@ CsvColumns parse_csv_columns(std::string_view text, std::string_view origin,
   return out;
 }
 
-CsvColumns read_csv_columns(const std::filesystem::path& path,
-                            const std::vector<std::string>& names, std::size_t max_bytes) {
-  return parse_csv_columns(read_file_bounded(path, max_bytes), path.string(), names);
+CsvColumns read_csv_columns(const std::filesystem::path& path, std::vector<std::string> names,
+                            EmptyField empty, std::size_t max_bytes) {
+  return parse_csv_columns(read_file_bounded(path, max_bytes), path.string(), std::move(names),
+                           empty);
 }
 
 }  // namespace mthrl::io
