@@ -1,6 +1,8 @@
-// The scaling of `mthrl sweep` on local workers: the wall time of configs/sweeps/smoke.yaml (2
-// methods x 2 seeds) with 1 worker and with 2, and the scaling efficiency
-// serial / (2 x two workers). Target: >= 90% on 2 cores.
+// The scaling of `mthrl sweep` on local workers: the wall time of a sweep with 1 worker and with
+// 2, and the scaling efficiency serial / (2 x two workers). Target: >= 90% on 2 cores. Two
+// workloads: configs/sweeps/smoke.yaml (2 methods x 2 seeds: 4 uneven runs for 2 workers) and
+// bench/sweep/scaling.yaml (the same runs over 4 seeds: 8 runs, as a real sweep has more runs
+// than workers).
 //
 // Two counters tell the losses apart: occupancy, the sum of the runs' own wall times over
 // 2 x the sweep's (below 1: a worker idle, from uneven runs or the sweep's own overhead), and
@@ -42,13 +44,12 @@ double runs_seconds(const fs::path& out) {
   return total;
 }
 
-SweepTime sweep_time(int workers) {
+SweepTime sweep_time(const fs::path& sweep, int workers) {
   const fs::path out = fs::temp_directory_path() / fmt::format("mthrl_sweep_bench_{}", workers);
   fs::remove_all(out);
   const std::string command = fmt::format(
       "env -u MTHRL_PLUGIN_PATH '{}' sweep '{}' --workers {} --out '{}' >/dev/null 2>&1",
-      MTHRL_HOST, (fs::path(MTHRL_SOURCE_DIR) / "configs" / "sweeps" / "smoke.yaml").string(),
-      workers, out.string());
+      MTHRL_HOST, sweep.string(), workers, out.string());
   const auto start = std::chrono::steady_clock::now();
   if (std::system(command.c_str()) != 0) throw std::runtime_error("failed: " + command);
   const SweepTime time{
@@ -58,11 +59,12 @@ SweepTime sweep_time(int workers) {
   return time;
 }
 
-void BM_SmokeSweepScaling(benchmark::State& state) {
+void sweep_scaling(benchmark::State& state, const char* file) {
+  const fs::path sweep = fs::path(MTHRL_SOURCE_DIR) / file;
   SweepTime serial, parallel;
   for (auto _ : state) {
-    const SweepTime one = sweep_time(1);
-    const SweepTime two = sweep_time(2);
+    const SweepTime one = sweep_time(sweep, 1);
+    const SweepTime two = sweep_time(sweep, 2);
     serial.wall_s += one.wall_s;
     serial.runs_s += one.runs_s;
     parallel.wall_s += two.wall_s;
@@ -75,7 +77,14 @@ void BM_SmokeSweepScaling(benchmark::State& state) {
   state.counters["occupancy"] = parallel.runs_s / (2 * parallel.wall_s);
   state.counters["slowdown"] = parallel.runs_s / serial.runs_s;
 }
-BENCHMARK(BM_SmokeSweepScaling)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK_CAPTURE(sweep_scaling, smoke, "configs/sweeps/smoke.yaml")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(sweep_scaling, eight_runs, "bench/sweep/scaling.yaml")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace
 
