@@ -48,6 +48,7 @@ std::string recorded() {
               .target_lane = 2,
               .collision = true,
               .scoring_reward = 0.5,
+              .training_reward = 0.25,
               .safety = {.risk_high = 0.125, .risk_low = 0.25, .high_corrected = true}});
   return r.json(road, {.tr = 3, .steps = 1, .time_s = 0.1});
 }
@@ -74,6 +75,7 @@ TEST(TraceReader, ReadsBackWhatTheRecorderWrote) {
   EXPECT_EQ(s.target_lane, 2);
   EXPECT_EQ(s.steering, -0.02);
   EXPECT_EQ(s.risk_low, 0.25);
+  EXPECT_EQ(s.training_reward, 0.25);
   EXPECT_TRUE(s.high_corrected);
   EXPECT_FALSE(s.low_corrected);
   EXPECT_TRUE(s.collision);

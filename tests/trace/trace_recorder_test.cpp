@@ -38,6 +38,7 @@ TEST(TraceRecorder, HoldsTheRoadTheVehiclesThePathAndTheSafetyRecordOfEachStep) 
                      .lane = 1,
                      .target_lane = 2,
                      .scoring_reward = 0.75,
+                     .training_reward = -0.5,
                      .safety = {.risk_high = 0.25, .risk_low = 0.5, .low_corrected = true}});
   road.ego_state().x = 12;
   recorder.add_step(road, nullptr, {.step = 1, .time_s = 0.2, .lane = 1, .target_lane = 1});
@@ -52,12 +53,15 @@ TEST(TraceRecorder, HoldsTheRoadTheVehiclesThePathAndTheSafetyRecordOfEachStep) 
   EXPECT_THAT(json, HasSubstr("{\"width\":4,\"centre\":[[-90,8],[-80.396,8],"));
   EXPECT_THAT(json, HasSubstr(",[140.5,8]]}]}"));
   // Step 1: both vehicles, the path in world coordinates, the action and the safety record.
-  EXPECT_THAT(json, HasSubstr("\"steps\":[{\"t\":0.1,\"vehicles\":[[0,10,4,0.013,20,5,2,0],"
-                              "[3,40.5,8,0,18.25,5,2,1]],\"path\":[[10,4],[15,4.5]],\"lane\":1,"
-                              "\"target_lane\":2,\"speed\":20,\"steering\":0.01,"
-                              "\"acceleration\":-1.5,\"reward\":0.75,\"K_h\":0.25,\"K_l\":0.5,"
-                              "\"high_corrected\":0,\"low_corrected\":1,\"safety_stop\":0,"
-                              "\"collision\":0}"));
+  EXPECT_THAT(
+      json,
+      HasSubstr(
+          "\"steps\":[{\"t\":0.1,\"vehicles\":[[0,10,4,0.013,20,5,2,0],"
+          "[3,40.5,8,0,18.25,5,2,1]],\"path\":[[10,4],[15,4.5]],\"lane\":1,"
+          "\"target_lane\":2,\"speed\":20,\"steering\":0.01,"
+          "\"acceleration\":-1.5,\"reward\":0.75,\"training_reward\":-0.5,\"K_h\":0.25,\"K_l\":0.5,"
+          "\"high_corrected\":0,\"low_corrected\":1,\"safety_stop\":0,"
+          "\"collision\":0}"));
   // Step 2 without guidance: an empty path.
   EXPECT_THAT(json, HasSubstr("{\"t\":0.2,\"vehicles\":[[0,12,4,"));
   EXPECT_THAT(json, HasSubstr("\"path\":[],\"lane\":1,\"target_lane\":1"));

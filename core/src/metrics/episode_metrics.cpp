@@ -65,6 +65,7 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
                .target_lane = target,
                .collision = false,
                .scoring_reward = in.scoring_reward,
+               .training_reward = in.training_reward.value_or(in.scoring_reward),
                .safety = in.safety};
 
   // Sums of the per-step metrics.

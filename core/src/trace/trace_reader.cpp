@@ -95,6 +95,7 @@ TraceStep step(const JsonValue& s, const std::string& where, std::size_t lanes) 
   out.steering = number(s, "steering", where);
   out.acceleration = number(s, "acceleration", where);
   out.reward = number(s, "reward", where);
+  out.training_reward = number(s, "training_reward", where);
   out.risk_high = number(s, "K_h", where);
   out.risk_low = number(s, "K_l", where);
   out.high_corrected = flag(s, "high_corrected", where);

@@ -89,6 +89,8 @@ void TraceRecorder::add_step(const DrivingScene& scene, const MotionGuidance* gu
   number(out, sample.acceleration);
   out += ",\"reward\":";
   number(out, sample.scoring_reward, 4);
+  out += ",\"training_reward\":";
+  number(out, sample.training_reward, 4);
   out += ",\"K_h\":";
   number(out, k.risk_high, 4);
   out += ",\"K_l\":";

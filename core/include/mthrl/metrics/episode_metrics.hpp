@@ -91,6 +91,7 @@ struct StepSample {
   int target_lane = 0;
   bool collision = false;  // a collision counted at this step
   double scoring_reward = 0;
+  double training_reward = 0;  // with the K terms of Eq. 20, where the method trains on them
   SafetyRecord safety{};
 };
 

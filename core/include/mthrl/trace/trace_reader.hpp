@@ -35,7 +35,8 @@ struct TraceStep {
   std::vector<TraceVehicle> vehicles;       // the ego first
   std::vector<std::array<double, 2>> path;  // the guidance's points in world coordinates
   int lane = 0, target_lane = 0;
-  double speed = 0, steering = 0, acceleration = 0, reward = 0, risk_high = 0, risk_low = 0;
+  double speed = 0, steering = 0, acceleration = 0, risk_high = 0, risk_low = 0;
+  double reward = 0, training_reward = 0;  // scoring, and with the K terms (Eq. 20)
   bool high_corrected = false, low_corrected = false, safety_stop = false, collision = false;
 };
 
