@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -205,6 +206,22 @@ std::vector<std::string> ArchiveReader::names() const {
   std::vector<std::string> out;
   for (const auto& [name, entry] : entries_) out.push_back(name);
   return out;
+}
+
+std::optional<std::string> ArchiveReader::first_non_finite() const {
+  const auto finite = [this](const Entry& e, auto zero) {
+    const std::size_t count = static_cast<std::size_t>(e.rows) * static_cast<std::size_t>(e.cols);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!std::isfinite(load<decltype(zero)>(bytes_, e.offset + i * sizeof zero))) return false;
+    }
+    return true;
+  };
+  for (const auto& [name, e] : entries_) {
+    if ((e.kind == kFloat32 && !finite(e, 0.0f)) || (e.kind == kFloat64 && !finite(e, 0.0))) {
+      return name;
+    }
+  }
+  return std::nullopt;
 }
 
 const ArchiveReader::Entry& ArchiveReader::find(std::string_view name) const {

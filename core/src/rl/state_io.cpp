@@ -99,7 +99,9 @@ void StateSaver::write(std::ostream& out) const {
 
 // ---- StateLoader ----
 
-StateLoader StateLoader::read(std::istream& in, std::string source) {
+namespace {
+
+nn::ArchiveReader read_framed(std::istream& in, std::string source) {
   char magic[8];
   unsigned char size_le[8];
   if (!in.read(magic, 8) || std::string_view(magic, 8) != kMagic) {
@@ -122,7 +124,17 @@ StateLoader StateLoader::read(std::istream& in, std::string source) {
           source, fmt::format("truncated state: expected {} bytes, got {}", size, bytes.size()));
     }
   }
-  return StateLoader(nn::ArchiveReader::parse(std::move(bytes), std::move(source)));
+  return nn::ArchiveReader::parse(std::move(bytes), std::move(source));
+}
+
+}  // namespace
+
+StateLoader StateLoader::read(std::istream& in, std::string source) {
+  return StateLoader(read_framed(in, std::move(source)));
+}
+
+std::optional<std::string> first_non_finite(std::istream& in, std::string source) {
+  return read_framed(in, std::move(source)).first_non_finite();
 }
 
 void StateLoader::fail(const std::string& reason) const {

@@ -9,9 +9,48 @@
 
 namespace mthrl::runner {
 
-ProgressLog::ProgressLog(std::filesystem::path path, std::string fixed_header)
+ProgressLog::ProgressLog(std::filesystem::path path, std::string fixed_header,
+                         std::int64_t keep_rows)
     : path_(std::move(path)), fixed_header_(std::move(fixed_header)) {
+  if (keep_rows > 0) keep(keep_rows);
   rewrite();
+}
+
+void ProgressLog::keep(std::int64_t rows) {
+  const auto fail = [&](const std::string& reason) {
+    throw std::runtime_error(fmt::format("{}: {}", path_.string(), reason));
+  };
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path_, error);
+  if (error) fail("cannot read the log to resume (" + error.message() + ")");
+  if (size > kMaxBytes) fail(fmt::format("larger than the limit of {} bytes", kMaxBytes));
+  std::ifstream in(path_, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || !(line == fixed_header_ || line.starts_with(fixed_header_ + ","))) {
+    fail("not the log of this run (its header differs)");
+  }
+  for (std::size_t at = fixed_header_.size(); at < line.size();) {
+    const std::size_t end = std::min(line.find(',', at + 1), line.size());
+    extra_names_.push_back(line.substr(at + 1, end - at - 1));
+    at = end;
+  }
+  const auto fixed_columns = std::count(fixed_header_.begin(), fixed_header_.end(), ',') + 1;
+  while (static_cast<std::int64_t>(rows_.size()) < rows && std::getline(in, line)) {
+    // The fixed part ends at the fixed_columns-th comma; the extras follow, one per column.
+    std::size_t at = 0;
+    for (auto c = 0; c < fixed_columns && at != std::string::npos; ++c) at = line.find(',', at + 1);
+    Row row{line.substr(0, at), {}};
+    while (at != std::string::npos && at < line.size()) {
+      const std::size_t end = line.find(',', at + 1);
+      row.extra.push_back(line.substr(at + 1, end == std::string::npos ? end : end - at - 1));
+      at = end;
+    }
+    if (in.eof() || row.extra.size() > extra_names_.size()) fail("a row is cut or too wide");
+    rows_.push_back(std::move(row));
+  }
+  if (static_cast<std::int64_t>(rows_.size()) < rows) {
+    fail(fmt::format("holds {} rows, the checkpoint covers {}", rows_.size(), rows));
+  }
 }
 
 std::string ProgressLog::header() const {

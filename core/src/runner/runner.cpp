@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "mthrl/io/atomic_file.hpp"
 #include "mthrl/rl/rng.hpp"
+#include "mthrl/rl/state_io.hpp"
 #include "mthrl/runner/segment.hpp"
 #include "mthrl/scene_consumer.hpp"
 
@@ -29,6 +31,41 @@ class Runner::SegmentEnds {
     if (ends) e.scene.capture(scene);
   }
   bool ends(std::int64_t transition) const { return entries_[slot(transition)].ends; }
+  std::int64_t capacity() const { return static_cast<std::int64_t>(entries_.size()); }
+
+  // One row per entry that ends a segment, of the first `observed` rows: its slot, then its
+  // scene (SceneSnapshot::store).
+  nn::MatrixR<double> table(std::int64_t observed) const {
+    const std::size_t used = static_cast<std::size_t>(std::min(observed, capacity()));
+    std::vector<std::size_t> slots;
+    for (std::size_t i = 0; i < used; ++i) {
+      if (entries_[i].ends) slots.push_back(i);
+    }
+    nn::MatrixR<double> out(static_cast<Eigen::Index>(slots.size()), kColumns);
+    for (std::size_t j = 0; j < slots.size(); ++j) {
+      const auto row = static_cast<Eigen::Index>(j);
+      out(row, 0) = static_cast<double>(slots[j]);
+      entries_[slots[j]].scene.store(
+          std::span<double, SceneSnapshot::kValues>(out.row(row).data() + 1, SceneSnapshot::kValues));
+    }
+    return out;
+  }
+  // The entries of table(); throws std::invalid_argument for a row that is not one.
+  void restore(const nn::MatrixR<double>& table) {
+    std::vector<Entry> entries(entries_.size());
+    for (Eigen::Index row = 0; row < table.rows(); ++row) {
+      const double slot = table(row, 0);
+      if (!(slot >= 0 && slot < static_cast<double>(entries.size())) || std::floor(slot) != slot) {
+        throw std::invalid_argument(fmt::format("segment end {}: no slot {}", row, slot));
+      }
+      Entry& e = entries[static_cast<std::size_t>(slot)];
+      e.ends = true;
+      e.scene.restore(std::span<const double, SceneSnapshot::kValues>(table.row(row).data() + 1,
+                                                                      SceneSnapshot::kValues));
+    }
+    entries_ = std::move(entries);
+  }
+  static constexpr Eigen::Index kColumns = 1 + SceneSnapshot::kValues;
   const SceneSnapshot& scene(std::int64_t transition) const {
     return entries_[slot(transition)].scene;
   }
@@ -45,6 +82,20 @@ class Runner::SegmentEnds {
 };
 
 namespace {
+
+// The fields of Runner::save_state, staged here so that a load assigns them only once they all
+// fit.
+struct RunnerState {
+  std::int64_t training_episodes = 0, low_observed = 0, capacity = 0;
+  nn::MatrixR<double> segment_ends;
+
+  void visit_state(rl::StateVisitor& v) {
+    v.integer("training_episodes", training_episodes);
+    v.integer("low_observed", low_observed);
+    v.constant("segment_ends/capacity", capacity);
+    v.table("segment_ends/table", segment_ends);
+  }
+};
 
 // Adds the wall time of its scope to `slot` when `on`.
 class Timed {
@@ -355,6 +406,14 @@ void Runner::finish_segment(ActMode mode) {
 
 void Runner::add_stats(const char* level, const UpdateStats& stats) {
   if (stats.updates == 0) return;
+  for (const auto& [name, value] : stats.values) {
+    if (!std::isfinite(value)) {
+      throw DivergenceError(fmt::format("the {} level diverged: {}.{} = {} in training episode {}, "
+                                        "after {} low-level training steps",
+                                        level, level, name, value, training_episodes_,
+                                        low_observed_));
+    }
+  }
   auto add = [this](std::string name, double value) {
     for (std::size_t i = 0; i < stat_sums_.size(); ++i) {
       if (stat_sums_[i].first == name) {
@@ -418,6 +477,30 @@ void Runner::rewrite_next_value(const BootstrapBatch& batch, const nn::Matrix& n
   for (std::size_t j = 0; j < end_rows_.size(); ++j) {
     next_value(end_rows_[j], 0) = decisions_.value(static_cast<Eigen::Index>(j), 0);
   }
+}
+
+void Runner::save_state(std::ostream& out) const {
+  RunnerState state{.training_episodes = training_episodes_,
+                    .low_observed = low_observed_,
+                    .capacity = segment_ends_ ? segment_ends_->capacity() : 0,
+                    .segment_ends = segment_ends_ ? segment_ends_->table(low_observed_)
+                                                  : nn::MatrixR<double>(0, SegmentEnds::kColumns)};
+  rl::write_state(state, out);
+}
+
+void Runner::load_state(std::istream& in) {
+  RunnerState state{.capacity = segment_ends_ ? segment_ends_->capacity() : 0,
+                    .segment_ends = nn::MatrixR<double>(0, SegmentEnds::kColumns)};
+  rl::read_state(state, in, "runner state");
+  if (segment_ends_) {
+    try {
+      segment_ends_->restore(state.segment_ends);
+    } catch (const std::invalid_argument& e) {
+      throw nn::ArchiveError("runner state", e.what());
+    }
+  }
+  training_episodes_ = state.training_episodes;
+  low_observed_ = state.low_observed;
 }
 
 namespace {

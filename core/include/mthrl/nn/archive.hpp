@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -84,6 +85,9 @@ class MTHRL_API ArchiveReader {
 
   bool contains(std::string_view name) const;
   std::vector<std::string> names() const;  // sorted
+  // The first entry (in name order) that holds a NaN or an infinity, or nullopt: a diverged
+  // network, as a checkpoint refuses to keep one.
+  std::optional<std::string> first_non_finite() const;
   const std::string& source() const { return source_; }
 
   // Copies entry `name` into `out` (a matrix or a block of one), which must already have the

@@ -33,6 +33,7 @@
 #include <iosfwd>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -172,6 +173,11 @@ class MTHRL_API StateLoader final : public StateVisitor {
   std::map<const void*, Eigen::Index> row_counts_;  // staged, by the `filled` they go to
   std::vector<std::function<void()>> commits_;      // each a copy or assignment that cannot fail
 };
+
+// Reads one framed archive (what write_state wrote) without loading it anywhere: the first of
+// its entries that holds a NaN or an infinity (nn::ArchiveReader::first_non_finite), or nullopt.
+// Throws nn::ArchiveError naming `source` for a stream that is not one.
+MTHRL_API std::optional<std::string> first_non_finite(std::istream& in, std::string source);
 
 // Writes `object`'s fields (its visit_state()) as one framed archive.
 template <typename T>

@@ -25,7 +25,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -87,6 +89,12 @@ struct RunnerProfile {
   std::int64_t steps = 0;  // low-level steps
 };
 
+// A learner diverged: what() names the value ("low.critic_loss = nan") and where it happened.
+class MTHRL_API DivergenceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class MTHRL_API Runner {
  public:
   // Sets the policies up (spaces from the env and the guidance, seeds from options.seed) and,
@@ -100,7 +108,8 @@ class MTHRL_API Runner {
 
   // One episode from env seed `seed`. kExplore trains (D^l and D^h rows observed, learners
   // updated) and counts as a training episode for the safety module's schedule; kGreedy
-  // evaluates and learns nothing.
+  // evaluates and learns nothing. A learner whose update reports a non-finite value (a loss
+  // that diverged) stops the episode with DivergenceError.
   EpisodeResult run_episode(std::uint64_t seed, ActMode mode);
 
   // Times the parts of every later episode (a few clock reads per step) into profile().
@@ -118,6 +127,13 @@ class MTHRL_API Runner {
   // does not fit these policies.
   void save_model(const std::filesystem::path& dir) const;
   void load_model(const std::filesystem::path& dir);
+
+  // The runner's own state between two episodes, for a checkpoint (runner/checkpoint.hpp): the
+  // training episodes run (the safety schedule's clock), the D^l rows observed, and the Eq. 15
+  // side data of the rows still in the low level's replay. load_state() is all or nothing and
+  // throws nn::ArchiveError naming "runner state" and the problem.
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);
 
   const RunnerOptions& options() const { return options_; }
   const Hierarchy& hierarchy() const { return hierarchy_; }

@@ -30,6 +30,13 @@ class MTHRL_API SceneSnapshot : public DrivingScene {
   explicit SceneSnapshot(const DrivingScene& scene) { capture(scene); }
   void capture(const DrivingScene& scene);
 
+  // The snapshot as kValues plain numbers (for a checkpoint, runner/checkpoint.hpp), and back.
+  // restore() throws std::invalid_argument for values no capture() could have produced (a lane
+  // count out of range, a non-integral id or lane), and then leaves the snapshot as it was.
+  static constexpr int kValues = 13 + 5 * kMaxLanes;
+  void store(std::span<double, kValues> out) const;
+  void restore(std::span<const double, kValues> values);
+
   int lane_count() const override { return lane_count_; }
   double lane_width(int lane) const override { return lanes_[index(lane)].width; }
   double speed_limit(int lane) const override { return lanes_[index(lane)].speed_limit; }

@@ -9,14 +9,19 @@
 //                          wall_s, and the mean of every metric over the validation episodes
 //   RUN_DIR/model/         the policies' learned state (Runner::save_model), written every
 //                          runner.checkpoint_every episodes and at the end
+//   RUN_DIR/checkpoints/   ckpt-<episode>.state (runner/checkpoint.hpp): everything a resume
+//                          needs, every runner.checkpoint_every episodes and on a stop request;
+//                          the two newest are kept
 //
 // wall_s is the only column that differs between two runs with the same seed; everything else
-// is bit-identical. Validation runs greedy on Runner::validation_seed() episodes, disjoint from
+// is bit-identical, also for a run that was killed and resumed (TrainingOptions::resume), any
+// number of times. Validation runs greedy on Runner::validation_seed() episodes, disjoint from
 // the training and test seeds.
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <string>
 
 #include "mthrl/export.hpp"
 #include "mthrl/metrics/statistics.hpp"
@@ -37,11 +42,31 @@ struct TrainingCallbacks {
   std::function<void(const TrainingProgress&)> on_episode;
   // After each validation, with the episodes done and the validation's statistics.
   std::function<void(std::int64_t episode, const metrics::SummaryStats&)> on_validation;
+  // Asked after each training episode (and its validation): true writes a checkpoint and stops.
+  std::function<bool()> stop_requested;
+  // One line for the user: a checkpoint that did not load and the one tried instead.
+  std::function<void(const std::string&)> notice;
 };
 
-// Trains for runner.options().episodes episodes, writing into `run_dir` (created if needed).
-MTHRL_API void train(Runner& runner, const std::filesystem::path& run_dir,
-                     const TrainingCallbacks& callbacks = {});
+struct TrainingOptions {
+  // Continue from the newest usable checkpoint in RUN_DIR/checkpoints (from the start when there
+  // is none), cutting progress.csv and eval.csv back to the rows it covers.
+  bool resume = false;
+  // Recorded in every checkpoint; a resume refuses a checkpoint written with another hash (the
+  // caller's fingerprint of the config, e.g. of RUN_DIR/config.yaml).
+  std::uint64_t config_hash = 0;
+};
+
+enum class TrainingEnd { kFinished, kStopped };
+
+// Trains up to runner.options().episodes episodes, writing into `run_dir` (created if needed).
+// kStopped: stop_requested said so, and the checkpoint of the last episode is written.
+// Throws DivergenceError when a learner diverges (no checkpoint of the diverged state is
+// written), std::runtime_error naming the file when a resume finds no usable checkpoint or logs
+// that do not fit it.
+MTHRL_API TrainingEnd train(Runner& runner, const std::filesystem::path& run_dir,
+                            const TrainingCallbacks& callbacks = {},
+                            const TrainingOptions& options = {});
 
 // Greedy episodes on `seeds`, in order: the metrics of each.
 MTHRL_API std::vector<EpisodeResult> evaluate(Runner& runner, std::span<const std::uint64_t> seeds);

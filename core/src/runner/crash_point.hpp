@@ -1,0 +1,18 @@
+#pragma once
+// A test hook for the crash tests of `mthrl train --resume` (tests/cli/resume_test.cpp): with the
+// environment variable MTHRL_TEST_CRASH=<point>, the process kills itself with SIGKILL on
+// reaching that point, as a power cut or the OOM killer would. The points are
+//   episode:<n>      after episode n's row of progress.csv, before anything else of it is written
+//   checkpoint:<n>   halfway through writing the temporary file of ckpt-<n>.state
+// Without the variable (always, outside the tests) it costs one getenv per call.
+
+#include <string_view>
+
+namespace mthrl::runner {
+
+// True when MTHRL_TEST_CRASH names `point`.
+bool crash_requested(std::string_view point);
+// SIGKILL to this process.
+[[noreturn]] void crash_now();
+
+}  // namespace mthrl::runner
