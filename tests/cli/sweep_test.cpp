@@ -2,11 +2,9 @@
 // workers, a Slurm array (--list, --index, --aggregate) and mpirun give the aggregate of a serial
 // run byte for byte; a sweep killed mid-run finishes on a re-run without redoing finished runs.
 
-#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -14,8 +12,6 @@
 
 #include "support/host_run.hpp"
 #include "support/test_paths.hpp"
-
-extern char** environ;
 
 namespace mthrl {
 namespace {
@@ -27,6 +23,7 @@ using testing::lines;
 using testing::read_file;
 using testing::run_host;
 using testing::shipped_config;
+using testing::start_host;
 using ::testing::StartsWith;
 
 constexpr bool kAllPlugins = MTHRL_ALL_PLUGINS;
@@ -158,28 +155,6 @@ TEST(Sweep, MpirunWithTwoRanksAggregatesExactlyAsASerialRun) {
   EXPECT_EQ(read_file(ranks / "aggregate.csv"), read_file(serial / "aggregate.csv"));
   EXPECT_EQ(run_dirs(ranks), run_dirs(serial));
 #endif
-}
-
-// Starts `mthrl ARGS...` in a process group of its own, so that it can be killed with its runs.
-pid_t start_host(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> all = {testing::host_binary().string()};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& arg : all) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, &attr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  return pid;
 }
 
 TEST(Sweep, AKilledSweepFinishesOnARerunWithoutRedoingFinishedRuns) {

@@ -2,6 +2,8 @@
 // Runs the built host binary `mthrl` as a user would, capturing its exit status and output.
 
 #include <fmt/format.h>
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -12,6 +14,8 @@
 #include <vector>
 
 #include "support/test_paths.hpp"
+
+extern char** environ;
 
 namespace mthrl::testing {
 
@@ -64,6 +68,29 @@ inline HostRun run_host(const std::vector<std::string>& args,
   run.out = read(dir / "out");
   run.err = read(dir / "err");
   return run;
+}
+
+// Starts `mthrl ARGS...` in a process group of its own (so that it can be killed with its
+// children), stdout and stderr into `log`; -1 when it cannot start.
+inline pid_t start_host(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  std::vector<std::string> all = {host_binary().string()};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& arg : all) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], &actions, &attr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  return pid;
 }
 
 }  // namespace mthrl::testing

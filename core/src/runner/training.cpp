@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
 #include <vector>
 
 #include "mthrl/metrics/episode_log.hpp"
@@ -66,6 +67,7 @@ TrainingEnd train(Runner& runner, const std::filesystem::path& run_dir,
                  r.losses);
     const std::int64_t done = episode + 1;
     if (crash_requested(fmt::format("episode:{}", done))) crash_now();
+    if (crash_requested(fmt::format("sigterm:{}", done))) std::raise(SIGTERM);
     if (callbacks.on_episode) callbacks.on_episode({done, o.episodes, at.total_steps, wall_s, &r});
 
     if (o.eval_every > 0 && done % o.eval_every == 0) {

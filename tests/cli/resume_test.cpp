@@ -1,0 +1,215 @@
+// `mthrl train --resume`: a run killed at any point (between checkpoints, halfway through writing
+// one, from outside at an arbitrary moment), stopped by SIGTERM, or with its newest checkpoint
+// corrupt, ends after resuming with the progress.csv, eval.csv (wall_s aside) and model files of
+// an uninterrupted run, byte for byte. A diverging learner stops the run and keeps the last good
+// checkpoint.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
+#include "support/host_run.hpp"
+#include "support/test_paths.hpp"
+
+namespace mthrl {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::HostRun;
+using testing::lines;
+using testing::read;
+using testing::run_host;
+
+constexpr bool kAllPlugins = MTHRL_ALL_PLUGINS;
+
+// MTHRL-HS (every kind of state: two learners, the Eq. 15 side data, the APF module, the env),
+// small enough that both levels train within 12 short episodes. Checkpoints after episodes 3,
+// 6, 9 and 12; validations after every second episode, so checkpoints and eval.csv rows
+// interleave.
+std::vector<std::string> train_args(const fs::path& dir, std::int64_t episodes = 12) {
+  std::vector<std::string> args = {"train", testing::shipped_config("mthrl_hs"), "--run-dir",
+                                   dir.string()};
+  for (const std::string& set :
+       {fmt::format("runner.episodes={}", episodes), std::string("runner.eval_every=2"),
+        std::string("runner.eval_episodes=1"), std::string("runner.checkpoint_every=3"),
+        std::string("env.duration=20"), std::string("low.train.start=32"),
+        std::string("low.batch_size=16"), std::string("high.train.start=8"),
+        std::string("high.batch_size=8"), std::string("low.actor.hidden=[32]"),
+        std::string("low.critic.hidden=[32]"), std::string("high.actor.hidden=[32]"),
+        std::string("high.critic.hidden=[32]")}) {
+    args.insert(args.end(), {"--set", set});
+  }
+  return args;
+}
+
+// `mthrl ARGS...` with MTHRL_TEST_CRASH=<point> (core/src/runner/crash_point.hpp).
+HostRun run_crashing_at(const std::string& point, const std::vector<std::string>& args) {
+  return run_host(args, {"env", "MTHRL_TEST_CRASH=" + point});
+}
+
+HostRun resume(const fs::path& dir, const std::string& crash_point = "") {
+  const std::vector<std::string> args = {"train", "--resume", dir.string()};
+  return crash_point.empty() ? run_host(args) : run_crashing_at(crash_point, args);
+}
+
+// A CSV without its column `column` (wall_s: the only one that may differ between runs).
+std::string without_column(const std::string& csv, std::size_t column) {
+  std::string out;
+  for (const std::string& line : lines(csv)) {
+    std::size_t from = 0;
+    for (std::size_t c = 0; c < column; ++c) from = line.find(',', from) + 1;
+    out += line.substr(0, from) + line.substr(line.find(',', from) + 1) + "\n";
+  }
+  return out;
+}
+
+// What a resumed run must reproduce byte for byte.
+struct RunOutput {
+  std::string progress, eval, high, low;
+  bool operator==(const RunOutput&) const = default;
+};
+
+RunOutput output(const fs::path& dir) {
+  return {without_column(read(dir / "progress.csv"), 3), without_column(read(dir / "eval.csv"), 2),
+          read(dir / "model" / "high.state"), read(dir / "model" / "low.state")};
+}
+
+// The uninterrupted run, trained once per test process (ctest runs each test in its own).
+const RunOutput& reference() {
+  static const RunOutput* const once = [] {
+    const fs::path dir = testing::scratch_dir("reference") / "run";
+    const HostRun run = run_host(train_args(dir));
+    EXPECT_EQ(run.status, 0) << run.err;
+    return new RunOutput(output(dir));
+  }();
+  return *once;
+}
+
+class Resume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  }
+};
+
+TEST_F(Resume, TheReferenceRunTrainsBothLevelsAndInterleavesCheckpointsAndValidations) {
+  ASSERT_EQ(lines(reference().progress).size(), 13u);
+  ASSERT_EQ(lines(reference().eval).size(), 7u);
+  // Both levels have trained: their update columns are there.
+  EXPECT_THAT(lines(reference().progress)[0], HasSubstr("low.critic_loss"));
+  EXPECT_THAT(lines(reference().progress)[0], HasSubstr("high.critic_loss"));
+}
+
+TEST_F(Resume, AfterKillsBetweenCheckpointsTheRunIsBitIdentical) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  EXPECT_EQ(run_crashing_at("episode:5", train_args(dir)).status, 128 + SIGKILL);
+  // Killed again after its own checkpoint (9) and one more episode's row.
+  EXPECT_EQ(resume(dir, "episode:10").status, 128 + SIGKILL);
+  EXPECT_EQ(lines(read(dir / "progress.csv")).size(), 11u);  // rows 10: beyond the checkpoint
+  const HostRun resumed = resume(dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, HasSubstr("resuming"));
+  EXPECT_EQ(output(dir), reference());
+}
+
+TEST_F(Resume, AKillDuringACheckpointWriteLosesOnlyThatCheckpoint) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  EXPECT_EQ(run_crashing_at("checkpoint:6", train_args(dir)).status, 128 + SIGKILL);
+  EXPECT_FALSE(fs::exists(dir / "checkpoints" / "ckpt-6.state"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoints" / "ckpt-3.state"));
+  const HostRun resumed = resume(dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, ::testing::Not(HasSubstr("unusable")));
+  EXPECT_EQ(output(dir), reference());
+}
+
+TEST_F(Resume, ACorruptCheckpointIsReportedAndThePreviousOneUsed) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  EXPECT_EQ(run_crashing_at("episode:10", train_args(dir)).status, 128 + SIGKILL);
+  const fs::path newest = dir / "checkpoints" / "ckpt-9.state";
+  std::string bytes = read(newest);
+  ASSERT_GT(bytes.size(), 1000u);
+  bytes[bytes.size() / 2] ^= 0x10;  // one flipped bit in the middle
+  testing::write_file(newest, bytes);
+  const HostRun resumed = resume(dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, HasSubstr("ckpt-9.state: unusable checkpoint: checksum mismatch"));
+  EXPECT_THAT(resumed.err, HasSubstr("falling back to ckpt-6.state"));
+  EXPECT_EQ(output(dir), reference());
+}
+
+TEST_F(Resume, NoUsableCheckpointIsAnError) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  EXPECT_EQ(run_crashing_at("episode:4", train_args(dir)).status, 128 + SIGKILL);
+  const fs::path only = dir / "checkpoints" / "ckpt-3.state";
+  testing::write_file(only, read(only).substr(0, 100));  // truncated
+  const HostRun resumed = resume(dir);
+  EXPECT_EQ(resumed.status, 1);
+  EXPECT_THAT(resumed.err, HasSubstr("ckpt-3.state: unusable checkpoint: truncated"));
+  EXPECT_EQ(lines(resumed.err).size(), 2u) << resumed.err;  // "resuming ..." and the error
+}
+
+TEST_F(Resume, SigtermEndsTheEpisodeWritesACheckpointAndExits143) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  // The process sends itself SIGTERM after episode 4's row: the handler's path, deterministically.
+  const HostRun stopped = run_crashing_at("sigterm:4", train_args(dir));
+  EXPECT_EQ(stopped.status, 128 + SIGTERM) << stopped.err;
+  EXPECT_THAT(stopped.err, HasSubstr("stopped by SIGTERM after episode 4; checkpoint written"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoints" / "ckpt-4.state"));
+  const HostRun resumed = resume(dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(output(dir), reference());
+}
+
+TEST_F(Resume, AKillFromOutsideAtAnArbitraryMomentCostsOnlyTheEpisodesSinceTheCheckpoint) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  const fs::path log = testing::scratch_dir("log") / "train.log";
+  const pid_t pid = testing::start_host(train_args(dir), log);
+  ASSERT_GT(pid, 0);
+  // SIGKILL once the first checkpoint is on disk (or when the run has ended anyway).
+  int status = 0;
+  while (!fs::exists(dir / "checkpoints" / "ckpt-3.state") && ::waitpid(pid, &status, WNOHANG) == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(-pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  const HostRun resumed = resume(dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(output(dir), reference());
+}
+
+TEST_F(Resume, RefusesADirectoryThatIsNotARunAndAResumeWithAConfig) {
+  const fs::path empty = testing::scratch_dir("not-a-run");
+  const HostRun not_a_run = resume(empty);
+  EXPECT_EQ(not_a_run.status, 2);
+  EXPECT_THAT(not_a_run.err, HasSubstr("not a run directory of `mthrl train` (no run.yaml)"));
+  EXPECT_EQ(lines(not_a_run.err).size(), 1u) << not_a_run.err;
+  const HostRun with_config =
+      run_host({"train", testing::shipped_config("mthrl_hs"), "--resume", empty.string()});
+  EXPECT_EQ(with_config.status, 2);
+  EXPECT_THAT(with_config.err, HasSubstr("takes no CONFIG, --set or --run-dir"));
+}
+
+TEST_F(Resume, ADivergingLearnerStopsTheRunAndKeepsTheLastGoodCheckpoint) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  std::vector<std::string> args = train_args(dir);
+  args.insert(args.end(), {"--set", "low.critic.lr=1e30", "--set", "low.critic.lr_final=1e30"});
+  const HostRun run = run_host(args);
+  EXPECT_EQ(run.status, 1);
+  EXPECT_THAT(run.err, HasSubstr("the low level diverged: low.critic_loss = inf in training "
+                                 "episode 4"));
+  const fs::path good = dir / "checkpoints" / "ckpt-3.state";
+  ASSERT_TRUE(fs::exists(good));
+  EXPECT_EQ(lines(read(dir / "progress.csv")).size(), 4u);  // header and 3 episodes
+  // The checkpoint before the divergence still loads: a resume diverges at the same place.
+  const HostRun resumed = resume(dir);
+  EXPECT_EQ(resumed.status, 1);
+  EXPECT_THAT(resumed.err, HasSubstr("the low level diverged"));
+}
+
+}  // namespace
+}  // namespace mthrl
