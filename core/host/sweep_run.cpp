@@ -13,7 +13,14 @@
 namespace mthrl::host {
 namespace {
 
+// A partial directory that `mthrl train` had set up (run.yaml is written once its config is)
+// resumes from its newest checkpoint; anything else starts anew.
+bool resumable(const SweepPlan& plan, const PlannedRun& run) {
+  return std::filesystem::is_regular_file(plan.partial_dir(run) / "run.yaml");
+}
+
 std::vector<std::string> train_args(const SweepPlan& plan, const PlannedRun& run) {
+  if (resumable(plan, run)) return {"train", "--resume", plan.partial_dir(run).string()};
   std::vector<std::string> args = {"train", run.spec.config.string(), "--run-dir",
                                    plan.partial_dir(run).string()};
   for (const std::string& assignment : run.train_overrides) {
@@ -49,9 +56,11 @@ RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
   if (plan.complete(run)) return {.status = RunOutcome::Status::kSkipped, .error = {}, .wall_s = 0};
   const auto start = std::chrono::steady_clock::now();
   try {
-    std::filesystem::remove_all(plan.partial_dir(run));
-    std::filesystem::create_directories(plan.log_file(run).parent_path());
-    std::filesystem::remove(plan.log_file(run));
+    if (!resumable(plan, run)) {
+      std::filesystem::remove_all(plan.partial_dir(run));
+      std::filesystem::create_directories(plan.log_file(run).parent_path());
+      std::filesystem::remove(plan.log_file(run));
+    }
     for (const auto& verb : {train_args(plan, run), eval_args(plan, run)}) {
       std::vector<std::string> args = global_args;
       args.insert(args.end(), verb.begin(), verb.end());

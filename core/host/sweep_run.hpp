@@ -1,8 +1,9 @@
 #pragma once
 // One run of a sweep: `mthrl train` into its .partial directory, `mthrl eval` of it, the stamp
 // (sweep-run.yaml: identity, method, seed, build), then one rename to its final directory. A run
-// found complete is skipped; an unfinished one is restarted from scratch, its partial directory
-// removed (no run resumes from a checkpoint yet).
+// found complete is skipped; an unfinished one resumes its training from its newest checkpoint
+// (`mthrl train --resume`, bit-identical to an uninterrupted run), or starts anew when its
+// training had not set its directory up yet; its test is rerun.
 
 #include <cstddef>
 #include <filesystem>
