@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -181,6 +182,24 @@ TEST(RlStateIo, AnAllZeroGeneratorStateIsRefused) {
   write_state(Words(), stream);
   Generator g;
   EXPECT_THROW(read_state(g, stream, "zero"), nn::ArchiveError);
+}
+
+TEST(RlStateIo, FirstNonFiniteNamesTheEntryThatDiverged) {
+  Everything e = changed();
+  const auto check = [&] {
+    std::ostringstream out;
+    e.save_state(out);
+    std::istringstream in(out.str());
+    return first_non_finite(in, "test state");
+  };
+  EXPECT_EQ(check(), std::nullopt);
+  e.weights(0, 1) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(check(), "weights");
+  e.weights(0, 1) = 0;
+  e.inner.mean[1] = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(check(), "inner/mean");
+  std::istringstream not_a_state("MTHRL-NN");
+  EXPECT_THROW(first_non_finite(not_a_state, "test state"), nn::ArchiveError);
 }
 
 }  // namespace

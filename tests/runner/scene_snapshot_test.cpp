@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "mthrl/testing/straight_road_scene.hpp"
@@ -47,6 +48,33 @@ TEST(SceneSnapshot, HoldsNoOtherVehicle) {
   EXPECT_FALSE(snapshot.violation().any());
   EXPECT_NEAR(snapshot.predict(0, 1.0).x, 120 + 21 * std::cos(0.05), 1e-9);
   EXPECT_THROW(snapshot.lane_width(3), std::out_of_range);
+}
+
+TEST(SceneSnapshot, StoredValuesRestoreTheSameSnapshot) {
+  const SceneSnapshot original(scene_with_ego());
+  std::array<double, SceneSnapshot::kValues> values{};
+  original.store(values);
+  SceneSnapshot copy;
+  copy.restore(values);
+  std::array<double, SceneSnapshot::kValues> again{};
+  copy.store(again);
+  EXPECT_EQ(values, again);
+  EXPECT_EQ(copy.lane_count(), 3);
+  EXPECT_EQ(copy.ego().lane, 1);
+  EXPECT_EQ(copy.to_frenet(2, 130, 3).s, original.to_frenet(2, 130, 3).s);
+}
+
+TEST(SceneSnapshot, RefusesValuesNoSnapshotHasAndStaysAsItWas) {
+  const SceneSnapshot original(scene_with_ego());
+  std::array<double, SceneSnapshot::kValues> values{};
+  original.store(values);
+  SceneSnapshot target(original);
+  for (const auto& [index, bad] : {std::pair{12, 17.0}, {12, 1.5}, {7, 40.0}, {8, 0.5}}) {
+    std::array<double, SceneSnapshot::kValues> broken = values;
+    broken[static_cast<std::size_t>(index)] = bad;
+    EXPECT_THROW(target.restore(broken), std::invalid_argument) << index;
+    EXPECT_EQ(target.lane_count(), 3);
+  }
 }
 
 }  // namespace
