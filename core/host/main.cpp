@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "host_context.hpp"
 #include "mthrl/config/error.hpp"
@@ -34,6 +35,11 @@ void reject_unknown_verb(const CLI::App& app, const std::string& verb) {
 
 int run(int argc, char** argv) {
   const PluginSearch search = PluginSearch::scan(argc, argv);
+  for (const auto& dir : search.dirs) {
+    if (!std::filesystem::is_directory(dir)) {
+      throw std::invalid_argument(fmt::format("--plugin-dir {}: no such directory", dir.string()));
+    }
+  }
   HostContext context(search);
 
   CLI::App app{"mthrl: multi-timescale hierarchical RL for autonomous driving", "mthrl"};

@@ -130,6 +130,12 @@ TEST(Cli, ValidateMissingFile) {
             "'/no/such.yaml': no such file\n");
 }
 
+TEST(Cli, APluginDirThatDoesNotExistIsAnError) {
+  HostRun run = run_host({"--plugin-dir", "/no/such/dir", "plugins"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err, "mthrl: --plugin-dir /no/such/dir: no such directory\n");
+}
+
 TEST(Cli, PluginCommandsReceiveTheirArguments) {
   HostRun run = run_host(with("good", {"fixture-echo", "--x", "1", "--help"}));
   EXPECT_EQ(run.status, 0) << run.err;

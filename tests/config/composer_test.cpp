@@ -1,5 +1,8 @@
-// include: composition and --set overrides, and the positions their errors report.
+// include: composition and --set overrides, the positions their errors report, and the limits
+// that keep any input bounded (size, nodes after aliases, depth).
 
+#include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "config/config_fixture.hpp"
@@ -63,6 +66,37 @@ TEST_F(ComposerTest, AMissingTopLevelFile) {
   ConfigError e = error_of(dir_ / "absent.yaml");
   EXPECT_EQ(std::string(e.what()), (dir_ / "absent.yaml").string() + ": cannot read config file '" +
                                        (dir_ / "absent.yaml").string() + "': no such file");
+}
+
+TEST_F(ComposerTest, ADirectoryIsNoConfig) {
+  ConfigError e = error_of(dir_);
+  EXPECT_EQ(e.message(), "cannot read config file '" + dir_.string() + "': a directory");
+}
+
+TEST_F(ComposerTest, AFileLargerThanTheLimitIsRefusedUnread) {
+  const auto file = write("big.yaml", std::string(kMaxConfigBytes + 1, '#'));
+  ConfigError e = error_of(file);
+  EXPECT_EQ(e.message(), fmt::format("config file '{}' is {} bytes, more than the limit of {}",
+                                     file.string(), kMaxConfigBytes + 1, kMaxConfigBytes));
+}
+
+// Nine lines whose aliases stand for 10^9 nodes: refused at the limit, quickly.
+TEST_F(ComposerTest, AliasesThatExpandBeyondTheNodeLimitAreRefused) {
+  std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 9; ++i) {
+    text += fmt::format("a{}: &a{} [", i, i);
+    for (int k = 0; k < 10; ++k) text += fmt::format("{}*a{}", k == 0 ? "" : ", ", i - 1);
+    text += "]\n";
+  }
+  ConfigError e = error_of(write("laughs.yaml", text));
+  EXPECT_EQ(e.where().file, (dir_ / "laughs.yaml").string());
+  EXPECT_THAT(e.message(), ::testing::HasSubstr("expands to more than 100000 nodes"));
+}
+
+TEST_F(ComposerTest, NestingBeyondTheDepthLimitIsRefused) {
+  ConfigError e = error_of(write("deep.yaml", "a: " + std::string(65, '[') + std::string(65, ']')));
+  EXPECT_EQ(e.message(), "nested more than 64 levels deep (the limit)");
+  EXPECT_NO_THROW(load_config(write("ok.yaml", "a: " + std::string(63, '[') + std::string(63, ']'))));
 }
 
 TEST_F(ComposerTest, SetOverridesWinAndCreateSections) {

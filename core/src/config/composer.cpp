@@ -13,6 +13,17 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string read_text(const fs::path& file, const SourceLocation& referenced_at) {
+  std::error_code error;
+  if (fs::is_directory(file, error)) {
+    throw ConfigError(referenced_at, "",
+                      fmt::format("cannot read config file '{}': a directory", file.string()));
+  }
+  const std::uintmax_t size = fs::file_size(file, error);
+  if (!error && size > kMaxConfigBytes) {
+    throw ConfigError(referenced_at, "",
+                      fmt::format("config file '{}' is {} bytes, more than the limit of {}",
+                                  file.string(), size, kMaxConfigBytes));
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     throw ConfigError(referenced_at, "",

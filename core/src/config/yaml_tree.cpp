@@ -1,5 +1,6 @@
 #include "mthrl/config/yaml_tree.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "mthrl/config/error.hpp"
@@ -13,7 +14,32 @@ SourceLocation location(const std::string& origin, const YAML::Mark& mark) {
   return SourceLocation{origin, mark.line + 1, mark.column + 1};
 }
 
-ConfigNode convert(const YAML::Node& node, const std::string& origin) {
+// The nodes converted so far, against the limits of parse_yaml().
+struct Budget {
+  std::size_t nodes = 0;
+  int depth = 0;
+};
+
+ConfigNode convert(const YAML::Node& node, const std::string& origin, Budget& budget);
+
+// convert() one level down, counted.
+ConfigNode convert_child(const YAML::Node& node, const std::string& origin, Budget& budget) {
+  if (++budget.nodes > kMaxYamlNodes) {
+    throw ConfigError(location(origin, node.Mark()), "",
+                      fmt::format("the document expands to more than {} nodes (the limit; YAML "
+                                  "aliases repeat what they point to)",
+                                  kMaxYamlNodes));
+  }
+  if (++budget.depth > kMaxYamlDepth) {
+    throw ConfigError(location(origin, node.Mark()), "",
+                      fmt::format("nested more than {} levels deep (the limit)", kMaxYamlDepth));
+  }
+  ConfigNode out = convert(node, origin, budget);
+  --budget.depth;
+  return out;
+}
+
+ConfigNode convert(const YAML::Node& node, const std::string& origin, Budget& budget) {
   SourceLocation where = location(origin, node.Mark());
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
@@ -21,7 +47,7 @@ ConfigNode convert(const YAML::Node& node, const std::string& origin) {
       return ConfigNode::scalar(node.Scalar(), where, node.Tag() == "!");
     case YAML::NodeType::Sequence: {
       ConfigNode seq = ConfigNode::sequence(where);
-      for (const auto& item : node) seq.push_back(convert(item, origin));
+      for (const auto& item : node) seq.push_back(convert_child(item, origin, budget));
       return seq;
     }
     case YAML::NodeType::Map: {
@@ -38,7 +64,8 @@ ConfigNode convert(const YAML::Node& node, const std::string& origin) {
         }
         // yaml-cpp places an empty value at the next token; the key is where the user looks.
         map.set(key,
-                entry.second.IsNull() ? ConfigNode::null(key_where) : convert(entry.second, origin),
+                entry.second.IsNull() ? ConfigNode::null(key_where)
+                                      : convert_child(entry.second, origin, budget),
                 key_where);
       }
       return map;
@@ -177,7 +204,8 @@ std::string ConfigNode::to_yaml() const {
 
 ConfigNode parse_yaml(const std::string& text, const std::string& origin) {
   try {
-    return convert(YAML::Load(text), origin);
+    Budget budget;
+    return convert(YAML::Load(text), origin, budget);
   } catch (const YAML::Exception& e) {
     throw ConfigError(location(origin, e.mark), "", e.msg);
   }

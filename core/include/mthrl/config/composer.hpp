@@ -12,6 +12,7 @@
 // Overrides from the command line, `--set env.lanes=4`, are applied after all files. The value is
 // parsed as YAML, so `--set high.widths=[256,128]` sets a list.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,8 +22,10 @@
 
 namespace mthrl {
 
-// Loads `file` and everything it includes. Missing files, include cycles and YAML syntax errors
-// are ConfigError at the position of the offending `include:` entry (or of the syntax error).
+// Loads `file` and everything it includes. Missing files, directories, files larger than
+// kMaxConfigBytes, include cycles and YAML syntax errors are ConfigError at the position of the
+// offending `include:` entry (or of the syntax error); so are trees beyond parse_yaml's limits.
+inline constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
 MTHRL_API ConfigNode load_config(const std::filesystem::path& file);
 
 // Applies one "key.path=value" override. `index` (1-based) names the argument in errors.

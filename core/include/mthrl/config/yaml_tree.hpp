@@ -3,6 +3,7 @@
 // came from. It is what `include:` merging and `--set` overrides operate on, so that an error
 // found after composing several files still points at the right one.
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <utility>
@@ -68,7 +69,11 @@ class MTHRL_API ConfigNode {
   std::vector<SourceLocation> key_wheres_;
 };
 
-// Parses YAML text. Syntax errors become ConfigError at the reported position of `origin`.
+// Parses YAML text. Syntax errors become ConfigError at the reported position of `origin`, and
+// so does a tree of more than kMaxYamlNodes nodes or kMaxYamlDepth levels: aliases can make a
+// few lines stand for billions of nodes, which the tree would copy out.
+inline constexpr std::size_t kMaxYamlNodes = 100'000;
+inline constexpr int kMaxYamlDepth = 64;
 MTHRL_API ConfigNode parse_yaml(const std::string& text, const std::string& origin);
 
 }  // namespace mthrl
