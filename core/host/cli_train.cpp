@@ -95,9 +95,9 @@ std::filesystem::path start_run(const Registry& registry, const TrainArgs& args,
   const std::filesystem::path run_dir =
       args.run_dir.empty() ? default_run_dir(args.file) : std::filesystem::path(args.run_dir);
   if (std::filesystem::exists(run_dir) && !std::filesystem::is_empty(run_dir)) {
-    throw std::invalid_argument(fmt::format(
-        "{}: already exists and is not empty; choose another --run-dir, or --resume it",
-        run_dir.string()));
+    throw std::invalid_argument(
+        fmt::format("{}: already exists and is not empty; choose another --run-dir, or --resume it",
+                    run_dir.string()));
   }
   std::filesystem::create_directories(run_dir);
   write_resolved_config(run_dir / "config.yaml", run.config, registry);
@@ -115,9 +115,9 @@ std::filesystem::path reopen_run(const Registry& registry, const TrainArgs& args
   const std::filesystem::path run_dir(args.resume);
   for (const char* part : {"run.yaml", "config.yaml"}) {
     if (!std::filesystem::is_regular_file(run_dir / part)) {
-      throw std::invalid_argument(fmt::format(
-          "{}: not a run directory of `mthrl train` (no {}); nothing to resume", run_dir.string(),
-          part));
+      throw std::invalid_argument(
+          fmt::format("{}: not a run directory of `mthrl train` (no {}); nothing to resume",
+                      run_dir.string(), part));
     }
   }
   run = prepare_run(registry, run_dir / "config.yaml", {});
@@ -131,9 +131,8 @@ int train_verb(const Registry& registry, const TrainArgs& args) {
       resume ? reopen_run(registry, args, run) : start_run(registry, args, run);
 
   const runner::RunnerOptions& o = run.runner->options();
-  fmt::print(stderr, "{} {} for {} episodes (seed {}) into {}\n",
-             resume ? "resuming" : "training", resume ? run_dir.string() : args.file, o.episodes,
-             o.seed, run_dir.string());
+  fmt::print(stderr, "{} {} for {} episodes (seed {}) into {}\n", resume ? "resuming" : "training",
+             resume ? run_dir.string() : args.file, o.episodes, o.seed, run_dir.string());
   ProgressDisplay display(o.episodes);
   std::int64_t done = 0;
   install_stop_handlers();
@@ -150,7 +149,8 @@ int train_verb(const Registry& registry, const TrainArgs& args) {
        .notice = [](const std::string& line) { fmt::print(stderr, "{}\n", line); }},
       {.resume = resume, .config_hash = config_hash(run_dir)});
   if (end == runner::TrainingEnd::kStopped) {
-    fmt::print(stderr, "\nstopped by {} after episode {}; checkpoint written; continue with: "
+    fmt::print(stderr,
+               "\nstopped by {} after episode {}; checkpoint written; continue with: "
                "mthrl train --resume {}\n",
                stop_signal == SIGINT ? "SIGINT" : "SIGTERM", done, run_dir.string());
     return 128 + stop_signal;

@@ -172,7 +172,8 @@ TEST_F(Resume, AKillFromOutsideAtAnArbitraryMomentCostsOnlyTheEpisodesSinceTheCh
   ASSERT_GT(pid, 0);
   // SIGKILL once the first checkpoint is on disk (or when the run has ended anyway).
   int status = 0;
-  while (!fs::exists(dir / "checkpoints" / "ckpt-3.state") && ::waitpid(pid, &status, WNOHANG) == 0) {
+  while (!fs::exists(dir / "checkpoints" / "ckpt-3.state") &&
+         ::waitpid(pid, &status, WNOHANG) == 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   ::kill(-pid, SIGKILL);

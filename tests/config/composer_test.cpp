@@ -96,7 +96,8 @@ TEST_F(ComposerTest, AliasesThatExpandBeyondTheNodeLimitAreRefused) {
 TEST_F(ComposerTest, NestingBeyondTheDepthLimitIsRefused) {
   ConfigError e = error_of(write("deep.yaml", "a: " + std::string(65, '[') + std::string(65, ']')));
   EXPECT_EQ(e.message(), "nested more than 64 levels deep (the limit)");
-  EXPECT_NO_THROW(load_config(write("ok.yaml", "a: " + std::string(63, '[') + std::string(63, ']'))));
+  EXPECT_NO_THROW(
+      load_config(write("ok.yaml", "a: " + std::string(63, '[') + std::string(63, ']'))));
 }
 
 TEST_F(ComposerTest, SetOverridesWinAndCreateSections) {

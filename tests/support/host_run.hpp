@@ -1,8 +1,8 @@
 #pragma once
 // Runs the built host binary `mthrl` as a user would, capturing its exit status and output.
 
-#include <fmt/format.h>
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 

@@ -47,7 +47,8 @@ void append_u64(std::string& out, std::uint64_t value) {
 
 std::uint64_t load_u64(std::string_view bytes) {
   std::uint64_t value = 0;
-  for (int i = 0; i < 8; ++i) value |= std::uint64_t{static_cast<unsigned char>(bytes[i])} << (8 * i);
+  for (int i = 0; i < 8; ++i)
+    value |= std::uint64_t{static_cast<unsigned char>(bytes[i])} << (8 * i);
   return value;
 }
 
@@ -99,8 +100,8 @@ std::vector<std::pair<std::int64_t, std::filesystem::path>> checkpoints(
 
 // Half of `bytes` into the temporary file that write_file_atomically would use, then SIGKILL.
 [[noreturn]] void crash_while_writing(const std::filesystem::path& path, std::string_view bytes) {
-  std::string temp = (path.parent_path() / ("." + path.filename().string() + ".tmp.XXXXXX"))
-                         .string();
+  std::string temp =
+      (path.parent_path() / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
   const int fd = ::mkstemp(temp.data());
   if (fd >= 0) {
     (void)!::write(fd, bytes.data(), bytes.size() / 2);
@@ -119,9 +120,10 @@ std::string read_payload(const std::filesystem::path& path) {
   }
   const std::uint64_t size = load_u64(std::string_view(bytes).substr(8));
   if (size != bytes.size() - kFrame) {
-    throw std::runtime_error(fmt::format("truncated: the header announces {} bytes of state, the "
-                                         "file holds {}",
-                                         size, bytes.size() - kFrame));
+    throw std::runtime_error(
+        fmt::format("truncated: the header announces {} bytes of state, the "
+                    "file holds {}",
+                    size, bytes.size() - kFrame));
   }
   std::string payload = bytes.substr(16, size);
   if (hash::fnv1a(payload) != load_u64(std::string_view(bytes).substr(16 + size))) {
@@ -210,7 +212,8 @@ std::optional<TrainingPosition> load_latest_checkpoint(
       const std::string error = fmt::format("{}: unusable checkpoint: {}", path.string(), e.what());
       if (first_error.empty()) first_error = error;
       if (notice && i + 1 < found.size()) {
-        notice(fmt::format("{}; falling back to {}", error, found[i + 1].second.filename().string()));
+        notice(
+            fmt::format("{}; falling back to {}", error, found[i + 1].second.filename().string()));
       }
     }
   }

@@ -26,7 +26,8 @@ void ProgressLog::keep(std::int64_t rows) {
   if (size > kMaxBytes) fail(fmt::format("larger than the limit of {} bytes", kMaxBytes));
   std::ifstream in(path_, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || !(line == fixed_header_ || line.starts_with(fixed_header_ + ","))) {
+  if (!std::getline(in, line) ||
+      !(line == fixed_header_ || line.starts_with(fixed_header_ + ","))) {
     fail("not the log of this run (its header differs)");
   }
   for (std::size_t at = fixed_header_.size(); at < line.size();) {

@@ -45,8 +45,8 @@ class Runner::SegmentEnds {
     for (std::size_t j = 0; j < slots.size(); ++j) {
       const auto row = static_cast<Eigen::Index>(j);
       out(row, 0) = static_cast<double>(slots[j]);
-      entries_[slots[j]].scene.store(
-          std::span<double, SceneSnapshot::kValues>(out.row(row).data() + 1, SceneSnapshot::kValues));
+      entries_[slots[j]].scene.store(std::span<double, SceneSnapshot::kValues>(
+          out.row(row).data() + 1, SceneSnapshot::kValues));
     }
     return out;
   }
@@ -408,10 +408,10 @@ void Runner::add_stats(const char* level, const UpdateStats& stats) {
   if (stats.updates == 0) return;
   for (const auto& [name, value] : stats.values) {
     if (!std::isfinite(value)) {
-      throw DivergenceError(fmt::format("the {} level diverged: {}.{} = {} in training episode {}, "
-                                        "after {} low-level training steps",
-                                        level, level, name, value, training_episodes_,
-                                        low_observed_));
+      throw DivergenceError(
+          fmt::format("the {} level diverged: {}.{} = {} in training episode {}, "
+                      "after {} low-level training steps",
+                      level, level, name, value, training_episodes_, low_observed_));
     }
   }
   auto add = [this](std::string name, double value) {

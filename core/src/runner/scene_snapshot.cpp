@@ -27,9 +27,18 @@ void SceneSnapshot::capture(const DrivingScene& scene) {
 
 void SceneSnapshot::store(std::span<double, kValues> out) const {
   const VehicleState& e = ego_;
-  const double head[] = {static_cast<double>(e.id), e.x, e.y, e.heading, e.speed, e.length,
-                         e.width, static_cast<double>(e.lane), e.crashed ? 1.0 : 0.0,
-                         e.acceleration, e.lateral_acceleration, time_,
+  const double head[] = {static_cast<double>(e.id),
+                         e.x,
+                         e.y,
+                         e.heading,
+                         e.speed,
+                         e.length,
+                         e.width,
+                         static_cast<double>(e.lane),
+                         e.crashed ? 1.0 : 0.0,
+                         e.acceleration,
+                         e.lateral_acceleration,
+                         time_,
                          static_cast<double>(lane_count_)};
   static_assert(std::size(head) == 13);
   std::copy(std::begin(head), std::end(head), out.begin());

@@ -6,8 +6,8 @@
 #include <csignal>
 #include <vector>
 
-#include "mthrl/metrics/episode_log.hpp"
 #include "crash_point.hpp"
+#include "mthrl/metrics/episode_log.hpp"
 #include "mthrl/runner/checkpoint.hpp"
 #include "progress_log.hpp"
 
