@@ -5,60 +5,25 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <bit>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "checkpoint_file.hpp"
 #include "crash_point.hpp"
-#include "mthrl/hash/fnv1a.hpp"
 #include "mthrl/io/atomic_file.hpp"
 #include "mthrl/rl/state_io.hpp"
 
 namespace mthrl::runner {
 namespace {
 
-constexpr std::string_view kMagic = "MTHRL-CK";
-constexpr std::int64_t kFormat = 1;
-constexpr std::size_t kFrame = 8 + 8 + 8;  // magic, payload size, checksum
-
-// The header part: the format and the position, staged so that a load assigns them only once
-// they all fit.
-struct Header {
-  TrainingPosition at;
-  std::uint64_t config_hash = 0;
-
-  void visit_state(rl::StateVisitor& v) {
-    v.constant("format", kFormat);
-    v.constant("config_hash", std::bit_cast<std::int64_t>(config_hash));
-    v.integer("episode", at.episode);
-    v.integer("total_steps", at.total_steps);
-    v.real("wall_s", at.wall_s);
-    v.integer("progress_rows", at.progress_rows);
-    v.integer("eval_rows", at.eval_rows);
-  }
-};
-
-void append_u64(std::string& out, std::uint64_t value) {
-  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>(value >> (8 * i)));
-}
-
-std::uint64_t load_u64(std::string_view bytes) {
-  std::uint64_t value = 0;
-  for (int i = 0; i < 8; ++i)
-    value |= std::uint64_t{static_cast<unsigned char>(bytes[i])} << (8 * i);
-  return value;
-}
-
+// What `save` writes onto a stream.
 template <typename Save>
-void append_part(std::string& payload, Save&& save) {
+std::string saved(Save&& save) {
   std::ostringstream bytes(std::ios::binary);
   save(bytes);
-  const std::string part = std::move(bytes).str();
-  append_u64(payload, part.size());
-  payload += part;
+  return std::move(bytes).str();
 }
 
 // The state archives of a policy's saved state (every frame of it): DivergenceError at the first
@@ -114,45 +79,22 @@ std::vector<std::pair<std::int64_t, std::filesystem::path>> checkpoints(
 std::string read_payload(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() < kFrame || std::string_view(bytes).substr(0, 8) != kMagic) {
-    throw std::runtime_error("not a checkpoint (no MTHRL-CK header)");
-  }
-  const std::uint64_t size = load_u64(std::string_view(bytes).substr(8));
-  if (size != bytes.size() - kFrame) {
-    throw std::runtime_error(
-        fmt::format("truncated: the header announces {} bytes of state, the "
-                    "file holds {}",
-                    size, bytes.size() - kFrame));
-  }
-  std::string payload = bytes.substr(16, size);
-  if (hash::fnv1a(payload) != load_u64(std::string_view(bytes).substr(16 + size))) {
-    throw std::runtime_error("checksum mismatch: the file is corrupt");
-  }
-  return payload;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return unframe_checkpoint(bytes);
 }
 
 // Splits the payload into its parts and loads each, in the order of write_checkpoint.
 TrainingPosition load_payload(Runner& runner, std::uint64_t config_hash,
                               const std::string& payload) {
-  std::size_t at = 0;
-  const auto next_part = [&](const char* name) {
-    if (payload.size() - at < 8) throw std::runtime_error(fmt::format("no {} part", name));
-    const std::uint64_t size = load_u64(std::string_view(payload).substr(at));
-    at += 8;
-    if (size > payload.size() - at) throw std::runtime_error(fmt::format("{} part cut", name));
-    std::istringstream part(payload.substr(at, size), std::ios::binary);
-    at += size;
-    return part;
-  };
+  PartReader parts(payload);
   const auto load = [&](const char* name, auto&& load_into) {
-    std::istringstream part = next_part(name);
+    std::istringstream part = parts.next(name);
     load_into(part);
     if (part.peek() != std::char_traits<char>::eof()) {
       throw std::runtime_error(fmt::format("the {} part holds more than its state", name));
     }
   };
-  Header header{.at = {}, .config_hash = config_hash};
+  CheckpointHeader header{.at = {}, .config_hash = config_hash};
   load("header", [&](std::istream& in) { rl::read_state(header, in, "checkpoint header"); });
   const Hierarchy& h = runner.hierarchy();
   load("runner", [&](std::istream& in) { runner.load_state(in); });
@@ -160,7 +102,7 @@ TrainingPosition load_payload(Runner& runner, std::uint64_t config_hash,
   load("low", [&](std::istream& in) { h.low->load_state(in); });
   if (h.safety) load("safety", [&](std::istream& in) { h.safety->load_state(in); });
   load("env", [&](std::istream& in) { h.env->load_state(in); });
-  if (at != payload.size()) throw std::runtime_error("bytes after the last part");
+  parts.finish();
   return header.at;
 }
 
@@ -170,26 +112,21 @@ void write_checkpoint(const Runner& runner, const TrainingPosition& at, std::uin
                       const std::filesystem::path& dir) {
   const Hierarchy& h = runner.hierarchy();
   std::string payload;
-  Header header{.at = at, .config_hash = config_hash};
-  append_part(payload, [&](std::ostream& out) { rl::write_state(header, out); });
-  append_part(payload, [&](std::ostream& out) { runner.save_state(out); });
+  CheckpointHeader header{.at = at, .config_hash = config_hash};
+  append_part(payload, saved([&](std::ostream& out) { rl::write_state(header, out); }));
+  append_part(payload, saved([&](std::ostream& out) { runner.save_state(out); }));
   const auto policy_part = [&](const Policy& policy, const char* level) {
-    std::ostringstream bytes(std::ios::binary);
-    policy.save_state(bytes);
-    const std::string state = std::move(bytes).str();
+    const std::string state = saved([&](std::ostream& out) { policy.save_state(out); });
     check_finite(state, level, at);
-    append_u64(payload, state.size());
-    payload += state;
+    append_part(payload, state);
   };
   if (h.high) policy_part(*h.high, "high");
   policy_part(*h.low, "low");
-  if (h.safety) append_part(payload, [&](std::ostream& out) { h.safety->save_state(out); });
-  append_part(payload, [&](std::ostream& out) { h.env->save_state(out); });
-
-  std::string file(kMagic);
-  append_u64(file, payload.size());
-  file += payload;
-  append_u64(file, hash::fnv1a(payload));
+  if (h.safety) {
+    append_part(payload, saved([&](std::ostream& out) { h.safety->save_state(out); }));
+  }
+  append_part(payload, saved([&](std::ostream& out) { h.env->save_state(out); }));
+  const std::string file = frame_checkpoint(payload);
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = checkpoint_path(dir, at.episode);
   if (crash_requested(fmt::format("checkpoint:{}", at.episode))) crash_while_writing(path, file);

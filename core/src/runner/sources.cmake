@@ -1,6 +1,7 @@
 # The multi-timescale runner of Algorithm 1 (include/mthrl/runner/).
 list(APPEND MTHRL_RUNNER_SOURCES
      src/runner/checkpoint.cpp
+     src/runner/checkpoint_file.cpp
      src/runner/crash_point.cpp
      src/runner/high_action_map.cpp
      src/runner/hierarchy.cpp
