@@ -31,3 +31,10 @@ mthrl_add_fuzz_target(highd_reader
   SOURCES ${core}/highd/csv_cursor.cpp ${core}/highd/reader.cpp ${core}/highd/geometry.cpp)
 mthrl_add_fuzz_target(trace_reader
   SOURCES ${core}/io/json.cpp ${core}/io/read_file.cpp ${core}/trace/trace_reader.cpp)
+mthrl_add_fuzz_target(config_loader
+  SOURCES ${core}/config/yaml_tree.cpp ${core}/config/error.cpp ${core}/config/source.cpp)
+target_link_libraries(config_loader_fuzz PRIVATE yaml-cpp)
+mthrl_add_fuzz_target(checkpoint_reader
+  SOURCES ${core}/runner/checkpoint_file.cpp ${core}/rl/state_io.cpp ${core}/nn/archive.cpp
+          ${core}/io/atomic_file.cpp ${core}/rl/rng.cpp)
+target_link_libraries(checkpoint_reader_fuzz PRIVATE Eigen3::Eigen Boost::headers)

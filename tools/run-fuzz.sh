@@ -8,5 +8,6 @@ seconds="${1:-60}"
 cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DMTHRL_FUZZ=ON -DMTHRL_FUZZ_SECONDS="$seconds" -DMTHRL_BUILD_TESTS=OFF -DMTHRL_BUILD_BENCH=OFF \
   -DMTHRL_ONLY_PLUGINS=none >/dev/null
-nice -n 10 cmake --build build/fuzz --target highd_reader_fuzz trace_reader_fuzz
+nice -n 10 cmake --build build/fuzz --target highd_reader_fuzz trace_reader_fuzz config_loader_fuzz \
+  checkpoint_reader_fuzz
 cd build/fuzz && ctest -R '^fuzz\.' --output-on-failure

@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "mthrl/rl/state_io.hpp"
-#include "mthrl/runner/checkpoint.hpp"
+#include "mthrl/runner/training_position.hpp"
 
 namespace mthrl::runner {
 

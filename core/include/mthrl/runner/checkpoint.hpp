@@ -33,17 +33,9 @@
 
 #include "mthrl/export.hpp"
 #include "mthrl/runner/runner.hpp"
+#include "mthrl/runner/training_position.hpp"
 
 namespace mthrl::runner {
-
-// Where a training run stands at the end of an episode, and what of its logs that covers.
-struct TrainingPosition {
-  std::int64_t episode = 0;  // training episodes done
-  std::int64_t total_steps = 0;
-  double wall_s = 0;               // training wall time so far
-  std::int64_t progress_rows = 0;  // rows of progress.csv written (one per episode)
-  std::int64_t eval_rows = 0;      // rows of eval.csv written
-};
 
 // Writes ckpt-<episode>.state into `dir` (created if needed), then removes all but the two newest
 // checkpoints. First checks every learned value of the policies: a NaN or an infinity throws

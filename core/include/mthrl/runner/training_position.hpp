@@ -1,0 +1,17 @@
+#pragma once
+// TrainingPosition: what a checkpoint (runner/checkpoint.hpp) records of the training loop.
+
+#include <cstdint>
+
+namespace mthrl::runner {
+
+// Where a training run stands at the end of an episode, and what of its logs that covers.
+struct TrainingPosition {
+  std::int64_t episode = 0;  // training episodes done
+  std::int64_t total_steps = 0;
+  double wall_s = 0;               // training wall time so far
+  std::int64_t progress_rows = 0;  // rows of progress.csv written (one per episode)
+  std::int64_t eval_rows = 0;      // rows of eval.csv written
+};
+
+}  // namespace mthrl::runner
