@@ -139,6 +139,7 @@ TEST_F(Resume, ACorruptCheckpointIsReportedAndThePreviousOneUsed) {
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_THAT(resumed.err, HasSubstr("ckpt-9.state: unusable checkpoint: checksum mismatch"));
   EXPECT_THAT(resumed.err, HasSubstr("falling back to ckpt-6.state"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoints" / "ckpt-9.state.unusable"));
   EXPECT_EQ(output(dir), reference());
 }
 

@@ -144,7 +144,13 @@ std::optional<TrainingPosition> load_latest_checkpoint(
   for (std::size_t i = 0; i < found.size(); ++i) {
     const std::filesystem::path& path = found[i].second;
     try {
-      return load_payload(runner, config_hash, read_payload(path));
+      const TrainingPosition at = load_payload(runner, config_hash, read_payload(path));
+      // The newer ones that did not load stay for inspection, out of the way of later runs.
+      for (std::size_t newer = 0; newer < i; ++newer) {
+        std::filesystem::path unusable = found[newer].second;
+        std::filesystem::rename(found[newer].second, unusable += ".unusable");
+      }
+      return at;
     } catch (const std::exception& e) {
       const std::string error = fmt::format("{}: unusable checkpoint: {}", path.string(), e.what());
       if (first_error.empty()) first_error = error;

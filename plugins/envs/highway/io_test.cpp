@@ -1,10 +1,12 @@
 // The highway-replay command end to end, and the errors of its inputs.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "csv_table.hpp"
 #include "init_csv.hpp"
 #include "reference_test_support.hpp"
 #include "replay.hpp"
@@ -76,6 +78,20 @@ TEST(HighwayInitCsv, MalformedFieldNamesFileLineAndColumn) {
               read_init_csv((temp_dir() / "missing.csv").string(), road);
             }).find("cannot open"),
             std::string::npos);
+}
+
+TEST(HighwayInitCsv, ADirectoryOrAnOversizedFileIsRefusedUnread) {
+  const Road road(3, 4.0, 10000.0, 30.0);
+  const fs::path dir = temp_dir();
+  EXPECT_EQ(error_of([&] { read_init_csv(dir.string(), road); }),
+            dir.string() + ": a directory, not a CSV file");
+  const fs::path big = dir / "big_init.csv";
+  std::ofstream(big).close();
+  fs::resize_file(big, CsvTable::kMaxBytes + 1);  // sparse: no data on disk
+  EXPECT_EQ(error_of([&] { read_init_csv(big.string(), road); }),
+            fmt::format("{}: {} bytes, more than the limit of {}", big.string(),
+                        CsvTable::kMaxBytes + 1, CsvTable::kMaxBytes));
+  fs::remove(big);
 }
 
 }  // namespace
