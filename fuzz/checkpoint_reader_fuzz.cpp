@@ -3,9 +3,9 @@
 // mthrl/nn/archive.hpp): the header part is loaded, every other part is read as state archives.
 // An input is tried twice: as a whole file, and as a payload whose frame and checksum are right
 // (so that mutations reach the parts instead of all failing the checksum).
-// fuzz/corpus/checkpoint_reader/ holds a small real checkpoint, its payload and a cut one. The reader must accept or throw
-// std::runtime_error (nn::ArchiveError is one); any other exception, crash, hang, allocation
-// beyond the input's size or sanitizer report is a bug.
+// fuzz/corpus/checkpoint_reader/ holds a small real checkpoint, its payload and a cut one. The
+// reader must accept or throw std::runtime_error (nn::ArchiveError is one); any other exception,
+// crash, hang, allocation beyond the input's size or sanitizer report is a bug.
 
 #include <cstddef>
 #include <cstdint>

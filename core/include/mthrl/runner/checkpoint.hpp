@@ -48,8 +48,9 @@ MTHRL_API void write_checkpoint(const Runner& runner, const TrainingPosition& at
 // too) and returns its position; nullopt when `dir` holds no checkpoint. A checkpoint that does
 // not load (corrupt, truncated, of another config) is reported through `notice`, one line naming
 // the file and the reason and the older one tried next; once an older one loads, the newer ones
-// are renamed to <name>.unusable (kept for inspection, never tried again). Throws std::runtime_error when there are
-// checkpoints and none loads; `runner` may then be partly overwritten.
+// are renamed to <name>.unusable (kept for inspection, never tried again). Throws
+// std::runtime_error when there are checkpoints and none loads; `runner` may then be partly
+// overwritten.
 MTHRL_API std::optional<TrainingPosition> load_latest_checkpoint(
     Runner& runner, std::uint64_t config_hash, const std::filesystem::path& dir,
     const std::function<void(const std::string&)>& notice);
