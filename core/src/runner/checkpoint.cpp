@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -13,6 +12,7 @@
 #include "checkpoint_file.hpp"
 #include "crash_point.hpp"
 #include "mthrl/io/atomic_file.hpp"
+#include "mthrl/io/read_file.hpp"
 #include "mthrl/rl/state_io.hpp"
 
 namespace mthrl::runner {
@@ -77,10 +77,7 @@ std::vector<std::pair<std::int64_t, std::filesystem::path>> checkpoints(
 
 // The payload of the file at `path`, after checking its frame and checksum.
 std::string read_payload(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return unframe_checkpoint(bytes);
+  return unframe_checkpoint(io::read_file_bounded(path, kMaxCheckpointBytes));
 }
 
 // Splits the payload into its parts and loads each, in the order of write_checkpoint.

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 #include "mthrl/io/atomic_file.hpp"
+#include "mthrl/io/read_file.hpp"
 
 namespace mthrl::runner {
 
@@ -20,11 +22,7 @@ void ProgressLog::keep(std::int64_t rows) {
   const auto fail = [&](const std::string& reason) {
     throw std::runtime_error(fmt::format("{}: {}", path_.string(), reason));
   };
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(path_, error);
-  if (error) fail("cannot read the log to resume (" + error.message() + ")");
-  if (size > kMaxBytes) fail(fmt::format("larger than the limit of {} bytes", kMaxBytes));
-  std::ifstream in(path_, std::ios::binary);
+  std::istringstream in(io::read_file_bounded(path_, kMaxBytes));
   std::string line;
   if (!std::getline(in, line) ||
       !(line == fixed_header_ || line.starts_with(fixed_header_ + ","))) {

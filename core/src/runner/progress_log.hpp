@@ -23,7 +23,7 @@ class ProgressLog {
   // when it is not such a log, holds fewer rows, or is larger than kMaxBytes.
   ProgressLog(std::filesystem::path path, std::string fixed_header, std::int64_t keep_rows = 0);
 
-  static constexpr std::uintmax_t kMaxBytes = std::uintmax_t{1} << 30;
+  static constexpr std::size_t kMaxBytes = std::size_t{1} << 30;
 
   // One row: the fixed columns' values, comma-separated, and named extras (a column each, in
   // the order first seen).

@@ -3,10 +3,11 @@
 #include <fmt/format.h>
 
 #include <charconv>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "mthrl/io/read_file.hpp"
 
 namespace highway {
 namespace {
@@ -26,20 +27,7 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 CsvTable CsvTable::read(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw std::runtime_error(fmt::format("{}: a directory, not a CSV file", path));
-  }
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxBytes) {
-    throw std::runtime_error(
-        fmt::format("{}: {} bytes, more than the limit of {}", path, size, kMaxBytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open file", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(mthrl::io::read_file_bounded(path, kMaxBytes), path);
 }
 
 CsvTable CsvTable::parse(const std::string& text, const std::string& origin) {

@@ -12,8 +12,8 @@ namespace highway {
 
 class CsvTable {
  public:
-  // Reads `path`; throws std::runtime_error when it is a directory, larger than kMaxBytes,
-  // cannot be opened, is empty, or a row has a different number of fields than the header.
+  // Reads `path`; throws std::runtime_error when it cannot be read (a directory), is larger than
+  // kMaxBytes, is empty, or a row has a different number of fields than the header.
   static constexpr std::uintmax_t kMaxBytes = std::uintmax_t{64} << 20;
   static CsvTable read(const std::string& path);
   // Parses `text`; `origin` names it in error messages.

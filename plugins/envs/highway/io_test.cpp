@@ -84,12 +84,12 @@ TEST(HighwayInitCsv, ADirectoryOrAnOversizedFileIsRefusedUnread) {
   const Road road(3, 4.0, 10000.0, 30.0);
   const fs::path dir = temp_dir();
   EXPECT_EQ(error_of([&] { read_init_csv(dir.string(), road); }),
-            dir.string() + ": a directory, not a CSV file");
+            dir.string() + ": Is a directory");
   const fs::path big = dir / "big_init.csv";
   std::ofstream(big).close();
   fs::resize_file(big, CsvTable::kMaxBytes + 1);  // sparse: no data on disk
   EXPECT_EQ(error_of([&] { read_init_csv(big.string(), road); }),
-            fmt::format("{}: {} bytes, more than the limit of {}", big.string(),
+            fmt::format("{}: {} bytes exceeds the limit of {}", big.string(),
                         CsvTable::kMaxBytes + 1, CsvTable::kMaxBytes));
   fs::remove(big);
 }

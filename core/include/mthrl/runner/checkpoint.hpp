@@ -37,6 +37,9 @@
 
 namespace mthrl::runner {
 
+// A checkpoint larger than this is refused unread (a full replay of a million rows is about 1 GB).
+inline constexpr std::size_t kMaxCheckpointBytes = std::size_t{16} << 30;
+
 // Writes ckpt-<episode>.state into `dir` (created if needed), then removes all but the two newest
 // checkpoints. First checks every learned value of the policies: a NaN or an infinity throws
 // DivergenceError naming the level, the entry and the episode, and writes nothing, so the last
