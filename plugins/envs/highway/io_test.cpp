@@ -76,7 +76,7 @@ TEST(HighwayInitCsv, MalformedFieldNamesFileLineAndColumn) {
             std::string::npos);
   EXPECT_NE(error_of([&] {
               read_init_csv((temp_dir() / "missing.csv").string(), road);
-            }).find("cannot open"),
+            }).find("missing.csv: No such file or directory"),
             std::string::npos);
 }
 
