@@ -57,23 +57,18 @@ int run(int argc, char** argv) {
                "bundled plugins)");
 
   context.registry.discover();
+  // The host's own verbs, each registered under its name (verbs.hpp).
+  using AddVerb = Handler (*)(CLI::App&, HostContext&);
+  const std::pair<const char*, AddVerb> own_verbs[] = {
+      {"plugins", add_plugins_verb}, {"validate", add_validate_verb},
+      {"train", add_train_verb},     {"eval", add_eval_verb},
+      {"sweep", add_sweep_verb},     {"view", add_view_verb},
+      {"plot", add_plot_verb},       {"tensorboard", add_tensorboard_verb}};
   std::vector<std::pair<CLI::App*, Handler>> verbs;
-  Handler plugins = add_plugins_verb(app, context);
-  verbs.emplace_back(app.get_subcommand("plugins"), std::move(plugins));
-  Handler validate = add_validate_verb(app, context);
-  verbs.emplace_back(app.get_subcommand("validate"), std::move(validate));
-  Handler train = add_train_verb(app, context);
-  verbs.emplace_back(app.get_subcommand("train"), std::move(train));
-  Handler eval = add_eval_verb(app, context);
-  verbs.emplace_back(app.get_subcommand("eval"), std::move(eval));
-  Handler sweep = add_sweep_verb(app, context);
-  verbs.emplace_back(app.get_subcommand("sweep"), std::move(sweep));
-  Handler view = add_view_verb(app, context);
-  verbs.emplace_back(app.get_subcommand("view"), std::move(view));
-  Handler plot = add_plot_verb(app, context);
-  verbs.emplace_back(app.get_subcommand("plot"), std::move(plot));
-  Handler tensorboard = add_tensorboard_verb(app, context);
-  verbs.emplace_back(app.get_subcommand("tensorboard"), std::move(tensorboard));
+  for (const auto& [name, add] : own_verbs) {
+    Handler handler = add(app, context);
+    verbs.emplace_back(app.get_subcommand(name), std::move(handler));
+  }
   for (auto& verb : add_plugin_verbs(app, context)) verbs.push_back(std::move(verb));
 
   reject_unknown_verb(app, search.verb);

@@ -29,15 +29,8 @@ EpisodeMetrics::EpisodeMetrics(const EpisodeMetricsOptions& options) : options_(
 void EpisodeMetrics::begin(const DrivingScene& scene) {
   started_ = true;
   samples_.clear();
-  steps_ = 0;
-  time_ = tr_ = tr_train_ = 0;
-  speed_ = steering_ = acceleration_ = offset_ = 0;
-  ttc_current_ = ttc_target_ = 0;
-  collisions_ = 0;
-  risk_low_ = 0;
-  high_corrected_ = low_corrected_ = safety_stops_ = 0;
+  sums_ = {};
   in_collision_ = scene.violation().collision;
-  lane_changes_ = 0;
   reference_lane_ = lane_ = scene.ego().lane;
 }
 
@@ -53,7 +46,7 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
     throw std::invalid_argument(fmt::format("metrics: target lane {} outside 0..{}", in.target_lane,
                                             scene.lane_count() - 1));
   }
-  StepSample s{.step = steps_,
+  StepSample s{.step = sums_.steps,
                .time_s = scene.time(),
                .speed = ego.speed,
                .acceleration = in.acceleration,
@@ -69,32 +62,32 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
                .safety = in.safety};
 
   // Sums of the per-step metrics.
-  ++steps_;
-  time_ += in.period;
-  tr_ += in.period * in.scoring_reward;
-  tr_train_ += in.period * in.training_reward.value_or(in.scoring_reward);
-  speed_ += s.speed;
-  steering_ += std::abs(s.steering);
-  acceleration_ += std::abs(s.acceleration);
-  offset_ += std::abs(s.centre_offset);
-  ttc_current_ += s.ttc_current;
-  ttc_target_ += s.ttc_target;
-  risk_low_ += in.safety.risk_low;
-  high_corrected_ += in.safety.high_corrected ? 1 : 0;
-  low_corrected_ += in.safety.low_corrected ? 1 : 0;
-  safety_stops_ += in.safety.stop ? 1 : 0;
+  ++sums_.steps;
+  sums_.time += in.period;
+  sums_.tr += in.period * in.scoring_reward;
+  sums_.tr_train += in.period * in.training_reward.value_or(in.scoring_reward);
+  sums_.speed += s.speed;
+  sums_.steering += std::abs(s.steering);
+  sums_.acceleration += std::abs(s.acceleration);
+  sums_.offset += std::abs(s.centre_offset);
+  sums_.ttc_current += s.ttc_current;
+  sums_.ttc_target += s.ttc_target;
+  sums_.risk_low += in.safety.risk_low;
+  sums_.high_corrected += in.safety.high_corrected ? 1 : 0;
+  sums_.low_corrected += in.safety.low_corrected ? 1 : 0;
+  sums_.safety_stops += in.safety.stop ? 1 : 0;
 
   // A collision counts at its onset only.
   const bool colliding = scene.violation().collision;
   s.collision = colliding && !in_collision_;
-  if (s.collision) ++collisions_;
+  if (s.collision) ++sums_.collisions;
   in_collision_ = colliding;
 
   // A lane change counts once the ego has settled near the new lane's centreline.
   lane_ = ego.lane;
   if (lane_ != reference_lane_ &&
       std::abs(s.centre_offset) <= options_.settle_fraction * scene.lane_width(lane_)) {
-    lane_changes_ += std::abs(lane_ - reference_lane_);
+    sums_.lane_changes += std::abs(lane_ - reference_lane_);
     reference_lane_ = lane_;
   }
 
@@ -103,27 +96,27 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
 }
 
 EpisodeSummary EpisodeMetrics::finish() const {
-  if (steps_ == 0) throw std::logic_error("metrics: finish() on an episode without a step");
-  const double n = static_cast<double>(steps_);
+  if (sums_.steps == 0) throw std::logic_error("metrics: finish() on an episode without a step");
+  const double n = static_cast<double>(sums_.steps);
   // A change still under way at the end of the episode counts too.
-  const std::int64_t lane_changes = lane_changes_ + std::abs(lane_ - reference_lane_);
-  return {.tr = tr_,
-          .ds = speed_ / n,
+  const std::int64_t lane_changes = sums_.lane_changes + std::abs(lane_ - reference_lane_);
+  return {.tr = sums_.tr,
+          .ds = sums_.speed / n,
           .tlc = static_cast<double>(lane_changes),
-          .as = steering_ / n,
-          .aa = acceleration_ / n,
-          .cdd = offset_ / n,
-          .cr_step = static_cast<double>(collisions_) / n,
-          .cr_episode = collisions_ > 0 ? 1.0 : 0.0,
-          .ttc_c = ttc_current_ / n,
-          .ttc_t = ttc_target_ / n,
-          .tr_train = tr_train_,
-          .steps = steps_,
-          .time_s = time_,
-          .k_low = risk_low_ / n,
-          .high_corrected = static_cast<double>(high_corrected_) / n,
-          .low_corrected = static_cast<double>(low_corrected_) / n,
-          .safety_stops = static_cast<double>(safety_stops_)};
+          .as = sums_.steering / n,
+          .aa = sums_.acceleration / n,
+          .cdd = sums_.offset / n,
+          .cr_step = static_cast<double>(sums_.collisions) / n,
+          .cr_episode = sums_.collisions > 0 ? 1.0 : 0.0,
+          .ttc_c = sums_.ttc_current / n,
+          .ttc_t = sums_.ttc_target / n,
+          .tr_train = sums_.tr_train,
+          .steps = sums_.steps,
+          .time_s = sums_.time,
+          .k_low = sums_.risk_low / n,
+          .high_corrected = static_cast<double>(sums_.high_corrected) / n,
+          .low_corrected = static_cast<double>(sums_.low_corrected) / n,
+          .safety_stops = static_cast<double>(sums_.safety_stops)};
 }
 
 }  // namespace mthrl::metrics

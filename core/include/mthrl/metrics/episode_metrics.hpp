@@ -120,7 +120,7 @@ class MTHRL_API EpisodeMetrics {
   void set_step_sink(StepSink sink) { sink_ = std::move(sink); }
   // This episode's samples when keep_samples is set, else empty.
   std::span<const StepSample> samples() const { return samples_; }
-  std::int64_t steps() const { return steps_; }
+  std::int64_t steps() const { return sums_.steps; }
   const EpisodeMetricsOptions& options() const { return options_; }
 
  private:
@@ -128,17 +128,20 @@ class MTHRL_API EpisodeMetrics {
   StepSink sink_;
   std::vector<StepSample> samples_;
   bool started_ = false;
-  // Sums over the steps of the episode.
-  std::int64_t steps_ = 0;
-  double time_ = 0, tr_ = 0, tr_train_ = 0;
-  double speed_ = 0, steering_ = 0, acceleration_ = 0, offset_ = 0;
-  double ttc_current_ = 0, ttc_target_ = 0;
-  std::int64_t collisions_ = 0;
-  double risk_low_ = 0;
-  std::int64_t high_corrected_ = 0, low_corrected_ = 0, safety_stops_ = 0;
+  // Sums over the steps of the episode, in one struct so that begin() clears them all at once.
+  struct Sums {
+    std::int64_t steps = 0;
+    double time = 0, tr = 0, tr_train = 0;
+    double speed = 0, steering = 0, acceleration = 0, offset = 0;
+    double ttc_current = 0, ttc_target = 0;
+    std::int64_t collisions = 0;
+    double risk_low = 0;
+    std::int64_t high_corrected = 0, low_corrected = 0, safety_stops = 0;
+    std::int64_t lane_changes = 0;  // settled ones (below)
+  };
+  Sums sums_;
   bool in_collision_ = false;
-  // Lane changes: settled changes so far, the reference lane, and the ego's latest lane.
-  std::int64_t lane_changes_ = 0;
+  // Lane changes: the reference lane, and the ego's latest lane.
   int reference_lane_ = 0, lane_ = 0;
 };
 
