@@ -147,9 +147,14 @@ int plot_verb(const PlotArgs& args) {
       return data_dir / fmt::format("{}_{}.dat", stem, k);
     };
     training = plot::write_training_curve(m, args.window, file("training")) && training;
-    steps = plot::write_joint_histogram(m, speed, acceleration, 40, file("acceleration_speed")) &&
-            plot::write_joint_histogram(m, cdd, steering, 40, file("steering_cdd")) &&
-            plot::write_ttc(m, file("ttc")) && steps;
+    plot::TestSteps test;
+    if (!plot::read_test_steps(m, test)) {
+      steps = false;
+    } else if (steps) {
+      plot::write_joint_histogram(test, speed, acceleration, 40, file("acceleration_speed"));
+      plot::write_joint_histogram(test, cdd, steering, 40, file("steering_cdd"));
+      plot::write_ttc(test, file("ttc"));
+    }
   }
   std::vector<fs::path> figures;
   const auto add = [&](const std::vector<fs::path>& f) {

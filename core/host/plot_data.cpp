@@ -18,24 +18,6 @@ namespace fs = std::filesystem;
 
 bool is_run(const fs::path& dir) { return fs::exists(dir / "run.yaml"); }
 
-// The picked columns of every run's test/steps.csv, concatenated; false when there is none.
-bool test_steps(const MethodRuns& m, const std::vector<std::string>& names,
-                std::vector<std::vector<double>>& out) {
-  out.assign(names.size(), {});
-  bool any = false;
-  for (const fs::path& run : m.runs) {
-    const fs::path steps = run / "test" / "steps.csv";
-    if (!fs::exists(steps)) continue;
-    const io::CsvColumns c = io::read_csv_columns(steps, names);
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      const std::vector<double>& v = c.at(names[k]);
-      out[k].insert(out[k].end(), v.begin(), v.end());
-    }
-    any = true;
-  }
-  return any;
-}
-
 int bin_of(double v, const Axis& a, int bins) {
   const int b = static_cast<int>((v - a.lo) / (a.hi - a.lo) * bins);
   return std::clamp(b, 0, bins - 1);
@@ -103,15 +85,31 @@ bool write_training_curve(const MethodRuns& m, int window, const fs::path& out) 
   return true;
 }
 
-bool write_joint_histogram(const MethodRuns& m, Axis x, Axis y, int bins, const fs::path& out) {
-  std::vector<std::vector<double>> v;
-  if (!test_steps(m, {x.column, y.column}, v) || v[0].empty()) return false;
-  std::vector<double> counts(static_cast<std::size_t>(bins * bins), 0.0);
-  for (std::size_t i = 0; i < v[0].size(); ++i) {
-    counts[static_cast<std::size_t>(bin_of(v[0][i], x, bins) * bins + bin_of(v[1][i], y, bins))] +=
-        1;
+bool read_test_steps(const MethodRuns& m, TestSteps& out) {
+  static const std::vector<std::string> kColumns = {"speed",    "acceleration", "CDD",
+                                                    "steering", "TTC_C",        "TTC_T"};
+  out.columns.clear();
+  for (const std::string& name : kColumns) out.columns[name];
+  for (const fs::path& run : m.runs) {
+    const fs::path steps = run / "test" / "steps.csv";
+    if (!fs::exists(steps)) continue;
+    const io::CsvColumns c = io::read_csv_columns(steps, kColumns);
+    for (const std::string& name : kColumns) {
+      const std::vector<double>& v = c.at(name);
+      out.columns[name].insert(out.columns[name].end(), v.begin(), v.end());
+    }
   }
-  const double total = static_cast<double>(v[0].size());
+  return !out.at("speed").empty();
+}
+
+void write_joint_histogram(const TestSteps& steps, Axis x, Axis y, int bins, const fs::path& out) {
+  const std::vector<double>& xs = steps.at(x.column);
+  const std::vector<double>& ys = steps.at(y.column);
+  std::vector<double> counts(static_cast<std::size_t>(bins * bins), 0.0);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    counts[static_cast<std::size_t>(bin_of(xs[i], x, bins) * bins + bin_of(ys[i], y, bins))] += 1;
+  }
+  const double total = static_cast<double>(xs.size());
   std::string text = fmt::format("# {} {} percent of the test steps\n", x.column, y.column);
   for (int i = 0; i < bins; ++i) {
     for (int j = 0; j < bins; ++j) {
@@ -122,16 +120,16 @@ bool write_joint_histogram(const MethodRuns& m, Axis x, Axis y, int bins, const 
     text += '\n';  // gnuplot's scan separator
   }
   write_file_atomically(out, text);
-  return true;
 }
 
-bool write_ttc(const MethodRuns& m, const fs::path& out) {
-  std::vector<std::vector<double>> v;
-  if (!test_steps(m, {"TTC_C", "TTC_T"}, v) || v[0].empty()) return false;
+void write_ttc(const TestSteps& steps, const fs::path& out) {
+  const std::vector<double>& current = steps.at("TTC_C");
+  const std::vector<double>& target = steps.at("TTC_T");
   std::string text = "# TTC_C TTC_T [s] per test step\n";
-  for (std::size_t i = 0; i < v[0].size(); ++i) text += fmt::format("{} {}\n", v[0][i], v[1][i]);
+  for (std::size_t i = 0; i < current.size(); ++i) {
+    text += fmt::format("{} {}\n", current[i], target[i]);
+  }
   write_file_atomically(out, text);
-  return true;
 }
 
 }  // namespace mthrl::host::plot

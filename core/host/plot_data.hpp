@@ -5,6 +5,7 @@
 // that its gnuplot script reads.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,17 +27,25 @@ std::vector<MethodRuns> find_runs(const std::filesystem::path& dir);
 // progress.csv with a row.
 bool write_training_curve(const MethodRuns& m, int window, const std::filesystem::path& out);
 
-// A 2-D histogram of two columns of the test steps of the method's runs: rows "x y percent"
-// at the bins' centres, over [lo, hi) x [lo, hi) in `bins` x `bins` cells; values outside go
-// to the edge cells. False when no run has test/steps.csv.
+// The test steps of a method's runs (their test/steps.csv, concatenated), read once for
+// Figs. 4-6: the columns those figures use (speed, acceleration, CDD, steering, TTC_C, TTC_T).
+struct TestSteps {
+  std::map<std::string, std::vector<double>> columns;
+  const std::vector<double>& at(const std::string& name) const { return columns.at(name); }
+};
+// False when no run has a test/steps.csv with a row.
+bool read_test_steps(const MethodRuns& m, TestSteps& out);
+
+// A 2-D histogram of two columns of the test steps: rows "x y percent" at the bins' centres,
+// over [lo, hi) x [lo, hi) in `bins` x `bins` cells; values outside go to the edge cells.
 struct Axis {
   const char* column;
   double lo, hi;
 };
-bool write_joint_histogram(const MethodRuns& m, Axis x, Axis y, int bins,
+void write_joint_histogram(const TestSteps& steps, Axis x, Axis y, int bins,
                            const std::filesystem::path& out);
 
-// Fig. 6: the steps' TTC_C and TTC_T, one row "ttc_c ttc_t" per test step. False without steps.
-bool write_ttc(const MethodRuns& m, const std::filesystem::path& out);
+// Fig. 6: the steps' TTC_C and TTC_T, one row "ttc_c ttc_t" per test step.
+void write_ttc(const TestSteps& steps, const std::filesystem::path& out);
 
 }  // namespace mthrl::host::plot
