@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
+#include <string_view>
 
 #include "mthrl/guidance/ego_frame.hpp"
 #include "mthrl/io/atomic_file.hpp"
@@ -33,6 +34,25 @@ void number(std::string& out, double value, int decimals = 3) {
 }
 
 void flag(std::string& out, bool value) { out += value ? '1' : '0'; }
+
+// ,"name":value of a step object.
+void member(std::string& out, std::string_view name, double value, int decimals = 3) {
+  fmt::format_to(std::back_inserter(out), ",\"{}\":", name);
+  number(out, value, decimals);
+}
+void member(std::string& out, std::string_view name, bool value) {
+  fmt::format_to(std::back_inserter(out), ",\"{}\":", name);
+  flag(out, value);
+}
+
+// [x,y], after a comma unless it is the first of its array.
+void point(std::string& out, bool first, double x, double y) {
+  out += first ? "[" : ",[";
+  number(out, x);
+  out += ',';
+  number(out, y);
+  out += ']';
+}
 
 }  // namespace
 
@@ -71,38 +91,23 @@ void TraceRecorder::add_step(const DrivingScene& scene, const MotionGuidance* gu
     for (std::size_t j = 0; j < guidance->points.size(); ++j) {
       double x = 0, y = 0;
       guidance::frame_to_world(scene, guidance->frame, guidance->points[j], &x, &y);
-      out += j == 0 ? "[" : ",[";
-      number(out, x);
-      out += ',';
-      number(out, y);
-      out += ']';
+      point(out, j == 0, x, y);
     }
   }
   const metrics::SafetyRecord& k = sample.safety;
   out += "],\"lane\":" + std::to_string(sample.lane);
   out += ",\"target_lane\":" + std::to_string(sample.target_lane);
-  out += ",\"speed\":";
-  number(out, sample.speed);
-  out += ",\"steering\":";
-  number(out, sample.steering, 4);
-  out += ",\"acceleration\":";
-  number(out, sample.acceleration);
-  out += ",\"reward\":";
-  number(out, sample.scoring_reward, 4);
-  out += ",\"training_reward\":";
-  number(out, sample.training_reward, 4);
-  out += ",\"K_h\":";
-  number(out, k.risk_high, 4);
-  out += ",\"K_l\":";
-  number(out, k.risk_low, 4);
-  out += ",\"high_corrected\":";
-  flag(out, k.high_corrected);
-  out += ",\"low_corrected\":";
-  flag(out, k.low_corrected);
-  out += ",\"safety_stop\":";
-  flag(out, k.stop);
-  out += ",\"collision\":";
-  flag(out, sample.collision);
+  member(out, "speed", sample.speed);
+  member(out, "steering", sample.steering, 4);
+  member(out, "acceleration", sample.acceleration);
+  member(out, "reward", sample.scoring_reward, 4);
+  member(out, "training_reward", sample.training_reward, 4);
+  member(out, "K_h", k.risk_high, 4);
+  member(out, "K_l", k.risk_low, 4);
+  member(out, "high_corrected", k.high_corrected);
+  member(out, "low_corrected", k.low_corrected);
+  member(out, "safety_stop", k.stop);
+  member(out, "collision", sample.collision);
   out += '}';
   ++steps_;
 }
@@ -125,11 +130,7 @@ std::string TraceRecorder::json(const DrivingScene& scene,
     for (int i = 0; i < n; ++i) {
       double x = 0, y = 0;
       scene.from_frenet(lane, {s_from + (s_to - s_from) * i / (n - 1), 0.0}, &x, &y);
-      out += i == 0 ? "[" : ",[";
-      number(out, x);
-      out += ',';
-      number(out, y);
-      out += ']';
+      point(out, i == 0, x, y);
     }
     out += "]}";
   }
