@@ -70,7 +70,7 @@ add_executable(mthrl host/main.cpp host/cli_eval.cpp host/cli_plugins.cpp host/c
                      host/sweep_plan.cpp host/sweep_run.cpp host/sweep_progress.cpp
                      host/sweep_workers.cpp host/sweep_aggregate.cpp host/cli_view.cpp
                      host/cli_plot.cpp host/plot_data.cpp host/cli_tensorboard.cpp
-                     host/tfevents.cpp
+                     host/tfevents.cpp host/stop_request.cpp host/run_lock.cpp
                      ${mthrl_viewer_page_source} ${mthrl_build_commit_source})
 add_dependencies(mthrl mthrl_build_commit)
 target_link_libraries(mthrl PRIVATE mthrl::core CLI11::CLI11)

@@ -38,3 +38,8 @@ mthrl_add_fuzz_target(checkpoint_reader
   SOURCES ${core}/runner/checkpoint_file.cpp ${core}/rl/state_io.cpp ${core}/nn/archive.cpp
           ${core}/io/atomic_file.cpp ${core}/rl/rng.cpp)
 target_link_libraries(checkpoint_reader_fuzz PRIVATE Eigen3::Eigen Boost::headers)
+set(highway ${PROJECT_SOURCE_DIR}/plugins/envs/highway)
+mthrl_add_fuzz_target(init_csv_reader
+  SOURCES ${highway}/init_csv.cpp ${highway}/csv_table.cpp ${highway}/road.cpp
+          ${core}/io/read_file.cpp ${core}/driving/math.cpp)
+target_include_directories(init_csv_reader_fuzz PRIVATE ${highway})

@@ -9,5 +9,5 @@ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_
   -DMTHRL_FUZZ=ON -DMTHRL_FUZZ_SECONDS="$seconds" -DMTHRL_BUILD_TESTS=OFF -DMTHRL_BUILD_BENCH=OFF \
   -DMTHRL_ONLY_PLUGINS=none >/dev/null
 nice -n 10 cmake --build build/fuzz --target highd_reader_fuzz trace_reader_fuzz config_loader_fuzz \
-  checkpoint_reader_fuzz
+  checkpoint_reader_fuzz init_csv_reader_fuzz
 cd build/fuzz && ctest -R '^fuzz\.' --output-on-failure

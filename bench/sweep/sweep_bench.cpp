@@ -1,8 +1,8 @@
 // The scaling of `mthrl sweep` on local workers: the wall time of a sweep with 1 worker and with
-// 2, and the scaling efficiency serial / (2 x two workers). Target: >= 90% on 2 cores. Two
-// workloads: configs/sweeps/smoke.yaml (2 methods x 2 seeds: 4 uneven runs for 2 workers) and
+// 2, and the scaling efficiency serial / (2 x two workers). Target: >= 90% on 2 cores. Three
+// workloads: configs/sweeps/smoke.yaml (2 methods x 2 seeds: 4 uneven runs for 2 workers),
 // bench/sweep/scaling.yaml (the same runs over 4 seeds: 8 runs, as a real sweep has more runs
-// than workers).
+// than workers) and bench/sweep/scaling16.yaml (over 8 seeds: 16 runs).
 //
 // Two counters tell the losses apart: occupancy, the sum of the runs' own wall times over
 // 2 x the sweep's (below 1: a worker idle, from uneven runs or the sweep's own overhead), and
@@ -82,6 +82,10 @@ BENCHMARK_CAPTURE(sweep_scaling, smoke, "configs/sweeps/smoke.yaml")
     ->Iterations(1)
     ->UseRealTime();
 BENCHMARK_CAPTURE(sweep_scaling, eight_runs, "bench/sweep/scaling.yaml")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(sweep_scaling, sixteen_runs, "bench/sweep/scaling16.yaml")
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

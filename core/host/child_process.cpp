@@ -6,7 +6,10 @@
 #include <sys/wait.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 
 extern char** environ;
@@ -27,6 +30,18 @@ class FileActions {
   posix_spawn_file_actions_t actions_;
 };
 
+// The children being waited on, and the signal that every child gets once signal_children ran.
+struct Children {
+  std::mutex mutex;
+  std::set<pid_t> running;
+  int signal = 0;
+};
+
+Children& children() {
+  static Children c;
+  return c;
+}
+
 // Starts `program` (looked up on PATH when search_path) as `name` with `args`, and waits for it.
 int spawn_and_wait(const char* program, bool search_path, std::string name,
                    const std::vector<std::string>& args, const std::filesystem::path& log) {
@@ -43,16 +58,27 @@ int spawn_and_wait(const char* program, bool search_path, std::string name,
                                    O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = 0;
-  const int error = search_path
-                        ? posix_spawnp(&pid, program, actions.get(), nullptr, argv.data(), environ)
-                        : posix_spawn(&pid, program, actions.get(), nullptr, argv.data(), environ);
-  if (error != 0) {
-    throw std::runtime_error(fmt::format("cannot start {}: {}", name, std::strerror(error)));
+  {
+    // Spawned and registered at once, so that signal_children() never misses a child.
+    const std::lock_guard lock(children().mutex);
+    const int error =
+        search_path ? posix_spawnp(&pid, program, actions.get(), nullptr, argv.data(), environ)
+                    : posix_spawn(&pid, program, actions.get(), nullptr, argv.data(), environ);
+    if (error != 0) {
+      throw std::runtime_error(fmt::format("cannot start {}: {}", name, std::strerror(error)));
+    }
+    children().running.insert(pid);
+    if (children().signal != 0) ::kill(pid, children().signal);
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(fmt::format("waitpid: {}", std::strerror(errno)));
+  int waited = 0;
+  while ((waited = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
+  {
+    const std::lock_guard lock(children().mutex);
+    children().running.erase(pid);
+  }
+  if (waited < 0) throw std::runtime_error(fmt::format("waitpid: {}", std::strerror(errno)));
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -65,6 +91,12 @@ int run_self(const std::vector<std::string>& args, const std::filesystem::path& 
 int run_program(const std::string& program, const std::vector<std::string>& args,
                 const std::filesystem::path& log) {
   return spawn_and_wait(program.c_str(), true, program, args, log);
+}
+
+void signal_children(int signal) {
+  const std::lock_guard lock(children().mutex);
+  children().signal = signal;
+  for (const pid_t pid : children().running) ::kill(pid, signal);
 }
 
 }  // namespace mthrl::host

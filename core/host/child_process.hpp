@@ -18,4 +18,8 @@ int run_self(const std::vector<std::string>& args, const std::filesystem::path& 
 int run_program(const std::string& program, const std::vector<std::string>& args,
                 const std::filesystem::path& log);
 
+// Sends `signal` to every child that run_self() or run_program() is waiting on, and to every
+// child they start from now on: how a sweep that is asked to stop passes the request on.
+void signal_children(int signal);
+
 }  // namespace mthrl::host

@@ -2,9 +2,10 @@
 // [--seed-base N] [--record N]`:
 // the paper's test protocol. Greedy episodes of at most 100 s at V/C 0.3 on the fixed block of
 // test seeds base, base + 1, ... (Runner::test_seed), never seen in training or validation; a
-// Markdown table laid out like Table II on stdout; episodes.csv, steps.csv and
-// table.{md,csv,tex} in DIR (default RUN_DIR/test, or runs/<config>-<time>/test for a config);
-// with --record N, the first N episodes as traces in DIR/traces/episode_<k>.json.
+// Markdown table laid out like Table II on stdout; episodes.csv, steps.csv, distributions.csv
+// (Figs. 4-6 binned) and table.{md,csv,tex} in DIR (default RUN_DIR/test, or
+// runs/<config>-<time>/test for a config); with --record N, the first N episodes as traces in
+// DIR/traces/episode_<k>.json.
 // `--env NAME` replaces the env section with that env plugin's defaults before the --set apply
 // (a policy trained on highway evaluated on highD replay: --env highd --set env.path=DIR), and
 // the default output directory becomes RUN_DIR/test-NAME. A config is evaluated as it is, so only
@@ -15,6 +16,7 @@
 #include "mthrl/config/composer.hpp"
 #include "mthrl/metrics/episode_log.hpp"
 #include "mthrl/metrics/result_table.hpp"
+#include "mthrl/metrics/step_distributions.hpp"
 #include "mthrl/metrics/step_log.hpp"
 #include "mthrl/runner/training.hpp"
 #include "mthrl/trace/trace_recorder.hpp"
@@ -85,11 +87,13 @@ int eval_verb(const Registry& registry, const EvalArgs& args) {
                                         : (run_dir ? target : default_run_dir(target)) / test_dir;
 
   metrics::StepLog steps;
+  metrics::StepDistributions distributions;
   trace::TraceRecorder recorder;
   std::int64_t episode = 0;
   const DrivingScene& scene = run.runner->hierarchy().env->scene();
   run.runner->set_step_sink([&](const metrics::StepSample& s) {
     steps.add(episode, s);
+    distributions.add(s);
     if (episode >= args.record) return;
     if (s.step == 0) recorder.begin(scene, seeds[static_cast<std::size_t>(episode)]);
     recorder.add_step(scene, run.runner->current_guidance(), s);
@@ -109,6 +113,7 @@ int eval_verb(const Registry& registry, const EvalArgs& args) {
   std::filesystem::create_directories(out);
   log.write_csv(out / "episodes.csv");
   steps.write_csv(out / "steps.csv");
+  distributions.write_csv(out / "distributions.csv");
   table.write(out);
   fmt::print("{}\n{} test episodes (seeds {}..{}) -> {}\n", table.markdown(), seeds.size(),
              seeds.front(), seeds.back(), out.string());

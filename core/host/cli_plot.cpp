@@ -1,5 +1,6 @@
 // `mthrl plot RUN_DIR|SWEEP_DIR [--out DIR] [--window N]`: the paper's Figs. 3-6 as PNG and SVG
-// through gnuplot (Debian's gnuplot-nox), from progress.csv and the test episodes' steps.csv:
+// through gnuplot (Debian's gnuplot-nox), from progress.csv and the test episodes'
+// distributions.csv (the steps binned by `mthrl eval`):
 //   fig3_training            TR during training, a moving average, with the seeds' band
 //   fig4_acceleration_speed  joint distribution of speed and acceleration in the test episodes
 //   fig5_steering_cdd        joint distribution of CDD and steering
@@ -8,7 +9,9 @@
 // DIR/data, so a figure can be restyled by hand. Default DIR: RUN_DIR/plots.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "child_process.hpp"
@@ -20,8 +23,8 @@ namespace mthrl::host {
 namespace {
 
 namespace fs = std::filesystem;
-using plot::Axis;
 using plot::MethodRuns;
+using Joint = metrics::StepDistributions::Joint;
 
 struct PlotArgs {
   std::string dir;
@@ -51,53 +54,67 @@ std::string header(int width, int height) {
       width, height);
 }
 
-std::string training_script(const std::vector<MethodRuns>& methods, const fs::path& dir,
-                            int window) {
+// Each script draws the methods `shown` (indices into `methods`: those with the figure's data).
+using Shown = std::vector<std::size_t>;
+
+std::string training_script(const std::vector<MethodRuns>& methods, const Shown& shown,
+                            const fs::path& dir, int window) {
   std::string s = header(900, 500);
   s += fmt::format(
       "set title 'Training: TR, moving average of {} episodes (band: min to max over the seeds)'\n"
       "set xlabel 'episode'\nset ylabel 'TR'\nset key left top\nset grid\nplot ",
       window);
-  for (std::size_t k = 0; k < methods.size(); ++k) {
+  for (const std::size_t k : shown) {
     s += fmt::format(
         "{}{} using 1:3:4 with filledcurves fs transparent solid 0.2 lc {} notitle, "
         "'' using 1:2 with lines lw 2 lc {} title {}",
-        k == 0 ? "" : ", ", data(dir, "training", k), k + 1, k + 1, quoted(methods[k].method));
+        k == shown.front() ? "" : ", ", data(dir, "training", k), k + 1, k + 1,
+        quoted(methods[k].method));
   }
   return s + "\n";
 }
 
-std::string joint_script(const std::vector<MethodRuns>& methods, const fs::path& dir,
-                         const std::string& stem, const std::string& title, Axis x, Axis y,
-                         const char* xlabel, const char* ylabel) {
-  const int n = static_cast<int>(methods.size());
-  std::string s = header(420 * n + 80, 420);
+std::string joint_script(const std::vector<MethodRuns>& methods, const Shown& shown,
+                         const fs::path& dir, const std::string& stem, const std::string& title,
+                         Joint joint, const char* xlabel, const char* ylabel) {
+  // Panels in rows of at most four.
+  const int n = static_cast<int>(shown.size());
+  const int columns = std::min(n, 4), rows = (n + 3) / 4;
+  const auto [x, y] = metrics::StepDistributions::axes(joint);
+  std::string s = header(420 * columns + 80, 400 * rows + 20);
   s += fmt::format(
-      "set multiplot layout 1,{} title '{}'\nset xrange [{}:{}]\nset yrange [{}:{}]\n"
+      "set multiplot layout {},{} title '{}'\nset xrange [{}:{}]\nset yrange [{}:{}]\n"
       "set xlabel '{}'\nset ylabel '{}'\nset cblabel '% of the steps'\n"
-      "set palette defined (0 'white', 1 '#9ecae1', 2 '#08519c')\nset logscale cb\n",
-      n, title, x.lo, x.hi, y.lo, y.hi, xlabel, ylabel);
-  for (std::size_t k = 0; k < methods.size(); ++k) {
+      "set palette defined (0 'white', 1 '#9ecae1', 2 '#08519c')\nset logscale cb\n"
+      "set cbrange [0.001:100]\n",
+      rows, columns, title, x.lo, x.hi, y.lo, y.hi, xlabel, ylabel);
+  for (const std::size_t k : shown) {
     s += fmt::format("set title {}\nplot {} using 1:2:($3 > 0 ? $3 : 1/0) with image notitle\n",
                      quoted(methods[k].method), data(dir, stem, k));
   }
   return s + "unset multiplot\n";
 }
 
-std::string ttc_script(const std::vector<MethodRuns>& methods, const fs::path& dir) {
-  std::string s = header(std::max(500, 160 * static_cast<int>(methods.size()) + 200), 450);
-  s += "set title 'Time to collision in the test episodes (capped at 10 s)'\n"
-       "set style data boxplot\nset style boxplot nooutliers\nset style fill solid 0.3\n"
+std::string ttc_script(const std::vector<MethodRuns>& methods, const Shown& shown,
+                       const fs::path& dir) {
+  std::string s = header(std::max(500, 160 * static_cast<int>(shown.size()) + 200), 450);
+  s += "set title 'Time to collision in the test episodes (capped at 10 s; whiskers: 1.5 IQR)'\n"
+       "set style fill solid 0.3\nset boxwidth 0.8\n"
        "set ylabel 'TTC [s]'\nset yrange [0:10.5]\nset key off\n";
-  s += fmt::format("set xrange [0:{}]\nset xtics (", 3 * methods.size());
-  for (std::size_t k = 0; k < methods.size(); ++k) {
-    s += fmt::format("{}{} {}, {} {}", k == 0 ? "" : ", ", quoted(methods[k].method + " C"),
-                     3 * k + 1, quoted(methods[k].method + " T"), 3 * k + 2);
+  s += fmt::format("set xrange [0:{}]\nset xtics (", 3 * shown.size());
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    const std::string& method = methods[shown[i]].method;
+    s += fmt::format("{}{} {}, {} {}", i == 0 ? "" : ", ", quoted(method + " C"), 3 * i + 1,
+                     quoted(method + " T"), 3 * i + 2);
   }
+  // Rows "k whisker_low q1 median q3 whisker_high": the box at x = 3 method + k + 1, then its
+  // median as a flat candlestick.
   s += ") rotate by -30\nplot ";
-  for (std::size_t k = 0; k < methods.size(); ++k) {
-    s += fmt::format("{}{} using ({}):1 lc {}, '' using ({}):2 lc {}", k == 0 ? "" : ", ",
-                     data(dir, "ttc", k), 3 * k + 1, k + 1, 3 * k + 2, k + 1);
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    s += fmt::format(
+        "{}{} using ({}+$1):3:2:6:5 with candlesticks whiskerbars lc {}, "
+        "'' using ({}+$1):4:4:4:4 with candlesticks lt -1",
+        i == 0 ? "" : ", ", data(dir, "ttc", shown[i]), 3 * i + 1, shown[i] + 1, 3 * i + 1);
   }
   return s + "\n";
 }
@@ -138,52 +155,60 @@ int plot_verb(const PlotArgs& args) {
   const fs::path data_dir = out / "data";
   fs::create_directories(data_dir);
 
-  bool training = true, steps = true;
-  const Axis speed{"speed", 0, 40}, acceleration{"acceleration", -3, 3};
-  const Axis cdd{"CDD", 0, 2}, steering{"steering", -0.3, 0.3};
+  Shown curves, tested;  // the methods with a training curve; with test distributions
   for (std::size_t k = 0; k < methods.size(); ++k) {
     const MethodRuns& m = methods[k];
     const auto file = [&](const char* stem) {
       return data_dir / fmt::format("{}_{}.dat", stem, k);
     };
-    training = plot::write_training_curve(m, args.window, file("training")) && training;
-    plot::TestSteps test;
-    if (!plot::read_test_steps(m, test)) {
-      steps = false;
-    } else if (steps) {
-      plot::write_joint_histogram(test, speed, acceleration, 40, file("acceleration_speed"));
-      plot::write_joint_histogram(test, cdd, steering, 40, file("steering_cdd"));
-      plot::write_ttc(test, file("ttc"));
+    if (plot::write_training_curve(m, args.window, file("training"))) curves.push_back(k);
+    metrics::StepDistributions test;
+    if (plot::read_test_distributions(m, test)) {
+      tested.push_back(k);
+      plot::write_joint_histogram(test, Joint::kAccelerationSpeed, file("acceleration_speed"));
+      plot::write_joint_histogram(test, Joint::kSteeringCdd, file("steering_cdd"));
+      plot::write_ttc_boxes(test, file("ttc"));
     }
   }
   std::vector<fs::path> figures;
   const auto add = [&](const std::vector<fs::path>& f) {
     figures.insert(figures.end(), f.begin(), f.end());
   };
-  if (training) {
-    add(render("fig3_training", training_script(methods, data_dir, args.window), out, data_dir));
+  if (!curves.empty()) {
+    add(render("fig3_training", training_script(methods, curves, data_dir, args.window), out,
+               data_dir));
   }
-  if (steps) {
+  if (!tested.empty()) {
     add(render("fig4_acceleration_speed",
-               joint_script(methods, data_dir, "acceleration_speed",
-                            "Speed and acceleration in the test episodes", speed, acceleration,
-                            "speed [m/s]", "acceleration [m/s^2]"),
+               joint_script(methods, tested, data_dir, "acceleration_speed",
+                            "Speed and acceleration in the test episodes",
+                            Joint::kAccelerationSpeed, "speed [m/s]", "acceleration [m/s^2]"),
                out, data_dir));
-    add(render(
-        "fig5_steering_cdd",
-        joint_script(methods, data_dir, "steering_cdd", "CDD and steering in the test episodes",
-                     cdd, steering, "CDD [m]", "steering [rad]"),
-        out, data_dir));
-    add(render("fig6_ttc", ttc_script(methods, data_dir), out, data_dir));
+    add(render("fig5_steering_cdd",
+               joint_script(methods, tested, data_dir, "steering_cdd",
+                            "CDD and steering in the test episodes", Joint::kSteeringCdd, "CDD [m]",
+                            "steering [rad]"),
+               out, data_dir));
+    add(render("fig6_ttc", ttc_script(methods, tested, data_dir), out, data_dir));
   }
   if (figures.empty()) {
-    throw std::invalid_argument(fmt::format(
-        "{}: nothing to plot: no progress.csv with a row, and no test/steps.csv (mthrl eval)",
-        dir.string()));
+    throw std::invalid_argument(
+        fmt::format("{}: nothing to plot: no progress.csv with a row, and no "
+                    "test/distributions.csv (mthrl eval)",
+                    dir.string()));
   }
   for (const fs::path& f : figures) fmt::print("{}\n", f.string());
-  if (!training) fmt::print("(no training curve: a run has no progress.csv rows)\n");
-  if (!steps) fmt::print("(no Figs. 4-6: a run has no test/steps.csv; run mthrl eval first)\n");
+  // What a figure leaves out, and why.
+  const auto left_out = [&](const Shown& shown, const char* figures, const char* why) {
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      if (std::find(shown.begin(), shown.end(), k) == shown.end())
+        names.push_back(methods[k].method);
+    }
+    if (!names.empty()) fmt::print("({} without {}: {})\n", figures, fmt::join(names, ", "), why);
+  };
+  left_out(curves, "Fig. 3", "no progress.csv rows");
+  left_out(tested, "Figs. 4-6", "no test/distributions.csv; run mthrl eval first");
   return kExitOk;
 }
 

@@ -5,13 +5,16 @@
 // Every run is checked before any starts. The runs go to `--workers` local processes, or, under
 // `mpirun`, to the MPI ranks (sweep_mpi.hpp); for a Slurm array, `--list` prints the runs,
 // `--index I` runs the I-th, and `--aggregate` writes the table. A run found complete is
-// skipped, so a sweep that stopped is finished by running it again.
+// skipped, so a sweep that stopped is finished by running it again. SIGINT or SIGTERM stops a
+// sweep politely (stop_request.hpp): no new runs, the signal passed on to the runs under way,
+// which checkpoint; exit status 130 or 143, and no aggregate.
 
 #include <fmt/format.h>
 
 #include <cstdlib>
 #include <thread>
 
+#include "stop_request.hpp"
 #include "sweep_aggregate.hpp"
 #include "sweep_file.hpp"
 #include "sweep_plan.hpp"
@@ -73,12 +76,26 @@ int run_one(const SweepPlan& plan, std::int64_t index, const std::vector<std::st
     case RunOutcome::Status::kDone:
       fmt::print("{}\n", plan.run_dir(run).string());
       return kExitOk;
+    case RunOutcome::Status::kStopped:
+      fmt::print(stderr, "mthrl: {} {}\n", run.id, outcome.error);
+      return stop_signal() != 0 ? 128 + stop_signal() : kExitFailure;
     case RunOutcome::Status::kFailed:
       fmt::print(stderr, "mthrl: error: {} failed: {} (log: {})\n", run.id, outcome.error,
                  plan.log_file(run).string());
       return kExitFailure;
   }
   return kExitFailure;
+}
+
+// After SIGINT or SIGTERM: no aggregate, and how to go on.
+int stopped(const SweepPlan& plan) {
+  std::size_t complete = 0;
+  for (const PlannedRun& run : plan.runs) complete += plan.complete(run) ? 1 : 0;
+  fmt::print(stderr,
+             "mthrl: sweep stopped by {}: {} of {} runs complete; the runs under way kept their "
+             "checkpoints; run the same command again to go on\n",
+             signal_name(stop_signal()), complete, plan.runs.size());
+  return 128 + stop_signal();
 }
 
 int aggregate(const SweepPlan& plan, std::size_t failed) {
@@ -108,13 +125,15 @@ int sweep_verb(const HostContext& context, const SweepArgs& args) {
   const SweepPlan plan = plan_sweep(context.registry, read_sweep_file(args.file), out);
   const std::vector<std::string> global = global_args(context.search);
   if (args.list) return list_runs(plan);
-  if (args.index >= 0) return run_one(plan, args.index, global);
   if (args.aggregate) return aggregate(plan, 0);
+  install_stop_handlers();
+  if (args.index >= 0) return run_one(plan, args.index, global);
 
   if (launched_by_mpi()) {
 #ifdef MTHRL_WITH_MPI
     bool aggregates = false;
     const std::size_t failed = run_mpi(plan, global, aggregates);
+    if (stop_signal() != 0) return stopped(plan);
     return aggregates ? aggregate(plan, failed) : kExitOk;
 #else
     throw std::invalid_argument(
@@ -125,7 +144,8 @@ int sweep_verb(const HostContext& context, const SweepArgs& args) {
   const int workers = args.workers > 0
                           ? args.workers
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  return aggregate(plan, run_local(plan, workers, global));
+  const std::size_t failed = run_local(plan, workers, global);
+  return stop_signal() != 0 ? stopped(plan) : aggregate(plan, failed);
 }
 
 }  // namespace

@@ -9,15 +9,17 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include "clock_text.hpp"
 #include "mthrl/config/resolved.hpp"
 #include "mthrl/hash/fnv1a.hpp"
 #include "mthrl/runner/training.hpp"
+#include "run_lock.hpp"
 #include "run_setup.hpp"
+#include "stop_request.hpp"
 #include "verbs.hpp"
 
 namespace mthrl::host {
@@ -29,20 +31,6 @@ struct TrainArgs {
   std::string run_dir;
   std::string resume;
 };
-
-// The first SIGINT or SIGTERM asks the loop to stop after the episode; a second one kills as usual.
-volatile std::sig_atomic_t stop_signal = 0;
-
-void request_stop(int signal) { stop_signal = signal; }
-
-void install_stop_handlers() {
-  struct sigaction action {};
-  action.sa_handler = request_stop;
-  action.sa_flags = SA_RESETHAND;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-}
 
 // The fingerprint of the run's resolved config that its checkpoints record.
 std::uint64_t config_hash(const std::filesystem::path& run_dir) {
@@ -89,7 +77,8 @@ class ProgressDisplay {
 };
 
 // A fresh run directory for CONFIG: the run is prepared (everything checked) before any file.
-std::filesystem::path start_run(const Registry& registry, const TrainArgs& args, PreparedRun& run) {
+std::filesystem::path start_run(const Registry& registry, const TrainArgs& args, PreparedRun& run,
+                                std::optional<RunLock>& lock) {
   if (args.file.empty()) throw std::invalid_argument("train: give a CONFIG, or --resume RUN_DIR");
   run = prepare_run(registry, args.file, args.overrides);
   const std::filesystem::path run_dir =
@@ -100,14 +89,15 @@ std::filesystem::path start_run(const Registry& registry, const TrainArgs& args,
                     run_dir.string()));
   }
   std::filesystem::create_directories(run_dir);
+  lock.emplace(run_dir);
   write_resolved_config(run_dir / "config.yaml", run.config, registry);
   write_run_info(run_dir, std::filesystem::path(args.file).stem().string(), args.file);
   return run_dir;
 }
 
 // The run directory of --resume, its runner prepared from its own config.yaml.
-std::filesystem::path reopen_run(const Registry& registry, const TrainArgs& args,
-                                 PreparedRun& run) {
+std::filesystem::path reopen_run(const Registry& registry, const TrainArgs& args, PreparedRun& run,
+                                 std::optional<RunLock>& lock) {
   if (!args.file.empty() || !args.overrides.empty() || !args.run_dir.empty()) {
     throw std::invalid_argument(
         "train --resume RUN_DIR: takes no CONFIG, --set or --run-dir (the run keeps its config)");
@@ -120,40 +110,41 @@ std::filesystem::path reopen_run(const Registry& registry, const TrainArgs& args
                       run_dir.string(), part));
     }
   }
+  lock.emplace(run_dir);
   run = prepare_run(registry, run_dir / "config.yaml", {});
   return run_dir;
 }
 
 int train_verb(const Registry& registry, const TrainArgs& args) {
   PreparedRun run;
+  std::optional<RunLock> lock;  // held until the training ends
   const bool resume = !args.resume.empty();
   const std::filesystem::path run_dir =
-      resume ? reopen_run(registry, args, run) : start_run(registry, args, run);
+      resume ? reopen_run(registry, args, run, lock) : start_run(registry, args, run, lock);
 
   const runner::RunnerOptions& o = run.runner->options();
   fmt::print(stderr, "{} {} for {} episodes (seed {}) into {}\n", resume ? "resuming" : "training",
              resume ? run_dir.string() : args.file, o.episodes, o.seed, run_dir.string());
   ProgressDisplay display(o.episodes);
-  std::int64_t done = 0;
   install_stop_handlers();
-  const runner::TrainingEnd end = runner::train(
+  const runner::TrainingOutcome outcome = runner::train(
       *run.runner, run_dir,
-      {.on_episode =
-           [&](const runner::TrainingProgress& p) {
-             done = p.episode;
-             display.episode(p);
-           },
+      {.on_episode = [&](const runner::TrainingProgress& p) { display.episode(p); },
        .on_validation = [&](std::int64_t episode,
                             const metrics::SummaryStats& s) { display.validation(episode, s); },
-       .stop_requested = [] { return stop_signal != 0; },
+       .stop_requested = [] { return stop_signal() != 0; },
        .notice = [](const std::string& line) { fmt::print(stderr, "{}\n", line); }},
       {.resume = resume, .config_hash = config_hash(run_dir)});
-  if (end == runner::TrainingEnd::kStopped) {
+  if (outcome.end == runner::TrainingEnd::kStopped) {
+    const std::string where =
+        run.runner->in_episode()
+            ? fmt::format("in training episode {} (its steps so far are in the checkpoint)",
+                          outcome.episodes_done + 1)
+            : fmt::format("after episode {}", outcome.episodes_done);
     fmt::print(stderr,
-               "\nstopped by {} after episode {}; checkpoint written; continue with: "
-               "mthrl train --resume {}\n",
-               stop_signal == SIGINT ? "SIGINT" : "SIGTERM", done, run_dir.string());
-    return 128 + stop_signal;
+               "\nstopped by {} {}; checkpoint written; continue with: mthrl train --resume {}\n",
+               signal_name(stop_signal()), where, run_dir.string());
+    return 128 + stop_signal();
   }
   fmt::print("{}\n", run_dir.string());
   return kExitOk;

@@ -18,15 +18,10 @@ namespace fs = std::filesystem;
 
 bool is_run(const fs::path& dir) { return fs::exists(dir / "run.yaml"); }
 
-int bin_of(double v, const Axis& a, int bins) {
-  const int b = static_cast<int>((v - a.lo) / (a.hi - a.lo) * bins);
-  return std::clamp(b, 0, bins - 1);
-}
-
 }  // namespace
 
 std::vector<MethodRuns> find_runs(const fs::path& dir) {
-  if (is_run(dir)) return {{read_run_method(dir), {dir}}};
+  if (is_run(dir)) return {{read_recorded_method(dir), {dir}}};
   const fs::path runs = dir / "runs";
   if (!fs::is_directory(runs)) {
     throw std::invalid_argument(fmt::format(
@@ -34,13 +29,16 @@ std::vector<MethodRuns> find_runs(const fs::path& dir) {
   }
   std::vector<fs::path> dirs;
   for (const fs::directory_entry& e : fs::directory_iterator(runs)) {
-    if (e.is_directory() && is_run(e.path())) dirs.push_back(e.path());
+    // A run under way (<id>.partial) is not drawn: its curve would cut the others short.
+    if (e.is_directory() && is_run(e.path()) && e.path().extension() != ".partial") {
+      dirs.push_back(e.path());
+    }
   }
   std::sort(dirs.begin(), dirs.end());
   std::vector<MethodRuns> out;
   std::map<std::string, std::size_t> index;
   for (const fs::path& run : dirs) {
-    const std::string method = read_run_method(run);
+    const std::string method = read_recorded_method(run);
     auto [it, added] = index.emplace(method, out.size());
     if (added) out.push_back({method, {}});
     out[it->second].runs.push_back(run);
@@ -85,49 +83,35 @@ bool write_training_curve(const MethodRuns& m, int window, const fs::path& out) 
   return true;
 }
 
-bool read_test_steps(const MethodRuns& m, TestSteps& out) {
-  static const std::vector<std::string> kColumns = {"speed",    "acceleration", "CDD",
-                                                    "steering", "TTC_C",        "TTC_T"};
-  out.columns.clear();
-  for (const std::string& name : kColumns) out.columns[name];
+bool read_test_distributions(const MethodRuns& m, metrics::StepDistributions& out) {
+  out = {};
   for (const fs::path& run : m.runs) {
-    const fs::path steps = run / "test" / "steps.csv";
-    if (!fs::exists(steps)) continue;
-    const io::CsvColumns c = io::read_csv_columns(steps, kColumns);
-    for (const std::string& name : kColumns) {
-      const std::vector<double>& v = c.at(name);
-      out.columns[name].insert(out.columns[name].end(), v.begin(), v.end());
-    }
+    const fs::path file = run / "test" / "distributions.csv";
+    if (fs::exists(file)) out.merge(metrics::StepDistributions::read_csv(file));
   }
-  return !out.at("speed").empty();
+  return out.steps() > 0;
 }
 
-void write_joint_histogram(const TestSteps& steps, Axis x, Axis y, int bins, const fs::path& out) {
-  const std::vector<double>& xs = steps.at(x.column);
-  const std::vector<double>& ys = steps.at(y.column);
-  std::vector<double> counts(static_cast<std::size_t>(bins * bins), 0.0);
-  for (std::size_t i = 0; i < xs.size(); ++i) {
-    counts[static_cast<std::size_t>(bin_of(xs[i], x, bins) * bins + bin_of(ys[i], y, bins))] += 1;
-  }
-  const double total = static_cast<double>(xs.size());
+void write_joint_histogram(const metrics::StepDistributions& d,
+                           metrics::StepDistributions::Joint joint, const fs::path& out) {
+  const auto [x, y] = metrics::StepDistributions::axes(joint);
   std::string text = fmt::format("# {} {} percent of the test steps\n", x.column, y.column);
-  for (int i = 0; i < bins; ++i) {
-    for (int j = 0; j < bins; ++j) {
-      text += fmt::format("{} {} {}\n", x.lo + (i + 0.5) * (x.hi - x.lo) / bins,
-                          y.lo + (j + 0.5) * (y.hi - y.lo) / bins,
-                          100 * counts[static_cast<std::size_t>(i * bins + j)] / total);
+  for (int i = 0; i < x.bins; ++i) {
+    for (int j = 0; j < y.bins; ++j) {
+      text += fmt::format("{} {} {}\n", x.centre(i), y.centre(j), d.percent(joint, i, j));
     }
     text += '\n';  // gnuplot's scan separator
   }
   write_file_atomically(out, text);
 }
 
-void write_ttc(const TestSteps& steps, const fs::path& out) {
-  const std::vector<double>& current = steps.at("TTC_C");
-  const std::vector<double>& target = steps.at("TTC_T");
-  std::string text = "# TTC_C TTC_T [s] per test step\n";
-  for (std::size_t i = 0; i < current.size(); ++i) {
-    text += fmt::format("{} {}\n", current[i], target[i]);
+void write_ttc_boxes(const metrics::StepDistributions& d, const fs::path& out) {
+  using Ttc = metrics::StepDistributions::Ttc;
+  std::string text = "# k whisker_low q1 median q3 whisker_high [s]; k 0: TTC-C, 1: TTC-T\n";
+  for (const Ttc which : {Ttc::kCurrent, Ttc::kTarget}) {
+    const metrics::TtcBox b = d.box(which);
+    text += fmt::format("{} {} {} {} {} {}\n", static_cast<int>(which), b.whisker_low, b.q1,
+                        b.median, b.q3, b.whisker_high);
   }
   write_file_atomically(out, text);
 }

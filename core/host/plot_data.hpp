@@ -1,13 +1,14 @@
 #pragma once
 // The data of `mthrl plot`'s figures, from a run directory or a sweep's: the training curves of
 // Fig. 3 (progress.csv), the joint distributions of Figs. 4-5 and the TTC distributions of Fig. 6
-// (the test episodes' steps.csv). Each figure's data goes to a whitespace-separated .dat file
-// that its gnuplot script reads.
+// (the test episodes' distributions.csv, which `mthrl eval` bins from its steps). Each figure's
+// data goes to a whitespace-separated .dat file that its gnuplot script reads.
 
 #include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
+
+#include "mthrl/metrics/step_distributions.hpp"
 
 namespace mthrl::host::plot {
 
@@ -17,8 +18,9 @@ struct MethodRuns {
   std::vector<std::filesystem::path> runs;
 };
 
-// `dir` is a run directory (run.yaml) or a sweep directory (runs/*/run.yaml, grouped by method
-// in the order of their names). Throws std::invalid_argument when it is neither.
+// `dir` is a run directory (run.yaml) or a sweep directory (runs/*/run.yaml but not the runs
+// under way, runs/*.partial; grouped by method in the order of their names). Throws
+// std::invalid_argument when it is neither.
 std::vector<MethodRuns> find_runs(const std::filesystem::path& dir);
 
 // Fig. 3: per training episode, the TR of each run averaged over the last `window` episodes,
@@ -27,25 +29,18 @@ std::vector<MethodRuns> find_runs(const std::filesystem::path& dir);
 // progress.csv with a row.
 bool write_training_curve(const MethodRuns& m, int window, const std::filesystem::path& out);
 
-// The test steps of a method's runs (their test/steps.csv, concatenated), read once for
-// Figs. 4-6: the columns those figures use (speed, acceleration, CDD, steering, TTC_C, TTC_T).
-struct TestSteps {
-  std::map<std::string, std::vector<double>> columns;
-  const std::vector<double>& at(const std::string& name) const { return columns.at(name); }
-};
-// False when no run has a test/steps.csv with a row.
-bool read_test_steps(const MethodRuns& m, TestSteps& out);
+// The binned test steps of a method's runs (their test/distributions.csv, pooled) for
+// Figs. 4-6. False when no run has one with a step.
+bool read_test_distributions(const MethodRuns& m, metrics::StepDistributions& out);
 
-// A 2-D histogram of two columns of the test steps: rows "x y percent" at the bins' centres,
-// over [lo, hi) x [lo, hi) in `bins` x `bins` cells; values outside go to the edge cells.
-struct Axis {
-  const char* column;
-  double lo, hi;
-};
-void write_joint_histogram(const TestSteps& steps, Axis x, Axis y, int bins,
+// Fig. 4 or 5: rows "x y percent" at the bins' centres, a blank line after each x (gnuplot's
+// scans).
+void write_joint_histogram(const metrics::StepDistributions& d,
+                           metrics::StepDistributions::Joint joint,
                            const std::filesystem::path& out);
 
-// Fig. 6: the steps' TTC_C and TTC_T, one row "ttc_c ttc_t" per test step.
-void write_ttc(const TestSteps& steps, const std::filesystem::path& out);
+// Fig. 6: the boxes of TTC-C and TTC-T, rows "k whisker_low q1 median q3 whisker_high" with k 0
+// (TTC-C) and 1 (TTC-T).
+void write_ttc_boxes(const metrics::StepDistributions& d, const std::filesystem::path& out);
 
 }  // namespace mthrl::host::plot

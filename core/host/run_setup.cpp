@@ -19,8 +19,9 @@ PreparedRun prepare_run(const Registry& registry, const std::filesystem::path& f
   PreparedRun run;
   run.config = validate_experiment(compose_config(file, overrides), registry);
   runner::Hierarchy hierarchy = runner::make_hierarchy(run.config, registry);
-  run.runner = std::make_unique<runner::Runner>(std::move(hierarchy),
-                                                runner::read_runner_options(run.config.runner));
+  runner::RunnerOptions options = runner::read_runner_options(run.config.runner);
+  if (run.config.shaping) options.shaping = runner::read_shaping(*run.config.shaping);
+  run.runner = std::make_unique<runner::Runner>(std::move(hierarchy), options);
   return run;
 }
 
@@ -40,6 +41,10 @@ std::string read_run_method(const std::filesystem::path& run_dir) {
           run_dir.string(), part));
     }
   }
+  return read_recorded_method(run_dir);
+}
+
+std::string read_recorded_method(const std::filesystem::path& run_dir) {
   const ConfigNode info = load_config(run_dir / "run.yaml");
   const ConfigNode* method = info.find("method");
   if (method == nullptr || !method->is_scalar()) {

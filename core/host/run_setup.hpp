@@ -31,6 +31,9 @@ void write_run_info(const std::filesystem::path& run_dir, const std::string& met
 // The method's name from RUN_DIR/run.yaml; throws std::invalid_argument when `run_dir` is not a
 // run directory (no run.yaml, config.yaml or model/).
 std::string read_run_method(const std::filesystem::path& run_dir);
+// The same from run.yaml alone: for the results of a run kept without its model (a results
+// directory keeps logs and test files, not weights).
+std::string read_recorded_method(const std::filesystem::path& run_dir);
 
 // "runs/<stem>-<yyyymmdd-hhmmss>" for `config`, at the current local time.
 std::filesystem::path default_run_dir(const std::filesystem::path& config);

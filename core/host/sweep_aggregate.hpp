@@ -7,17 +7,37 @@
 //                              are missing, with their error, and the builds the results mix
 //   <sweep dir>/aggregate.csv  both tables: "stat,method,TR,..." with stat "pooled" or
 //                              "seed_means", the columns of table.csv (metrics/result_table.hpp)
+//   (aggregate.md also tables the checks that the methods drive rather than game the reward:
+//   from the runs' test/distributions.csv, the share of test steps below 5 m/s and the
+//   heading's extremes relative to the lane)
+//   <sweep dir>/validation.csv the runs' validation late in training (eval.csv, validation
+//                              seeds only), what tuning picks by: per method, the mean over its
+//                              runs of TR and CR_episode over the last kLateValidations
+//                              validations, and of the last validation's TR; also in aggregate.md
 //
 // A row per method in sweep order, over the runs of that method that are complete. Nothing in
 // either file depends on timing or on how the runs were spread over workers.
 
 #include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sweep_plan.hpp"
 
 namespace mthrl::host {
+
+// The late validation of one run.
+inline constexpr std::size_t kLateValidations = 3;
+struct LateValidation {
+  double tr = 0, cr_episode = 0;  // means over the last kLateValidations rows of eval.csv
+  double last_tr = 0;
+  std::int64_t last_episode = 0;
+};
+// Nothing when the run has no eval.csv or no row in it.
+std::optional<LateValidation> late_validation(const std::filesystem::path& eval_csv);
 
 struct AggregateReport {
   std::string markdown;  // aggregate.md

@@ -128,27 +128,65 @@ SweepRunSpec make_run(std::string method, std::filesystem::path config, const Co
           .seed_where = seed.where()};
 }
 
+std::vector<SweepEnvTest> env_tests(const ConfigNode* node, int episodes) {
+  std::vector<SweepEnvTest> tests;
+  if (node == nullptr) return tests;
+  expect(node->is_map() && !node->entries().empty(), *node, "eval.envs", "a non-empty map");
+  for (const auto& [key, value] : node->entries()) {
+    const std::string path = join_key("eval.envs", key);
+    check_keys(value, path, {"episodes", "set"});
+    SweepEnvTest test{.env = name(ConfigNode::scalar(key, node->key_where(key)), path),
+                      .episodes = episodes,
+                      .overrides = {},
+                      .override_wheres = {},
+                      .where = node->key_where(key)};
+    if (const ConfigNode* n = value.find("episodes")) {
+      test.episodes = natural(*n, join_key(path, "episodes"), 1);
+    }
+    Overrides set = overrides(value.find("set"), join_key(path, "set"));
+    test.overrides = std::move(set.assignments);
+    test.override_wheres = std::move(set.wheres);
+    tests.push_back(std::move(test));
+  }
+  return tests;
+}
+
 SweepEvalSpec eval_spec(const ConfigNode* node) {
   SweepEvalSpec eval;
   if (node == nullptr) return eval;
-  check_keys(*node, "eval", {"episodes", "seed_base", "set"});
+  check_keys(*node, "eval", {"episodes", "seed_base", "set", "record", "envs"});
   if (const ConfigNode* n = node->find("episodes")) eval.episodes = natural(*n, "eval.episodes", 1);
   if (const ConfigNode* n = node->find("seed_base")) {
     eval.seed_base = natural<std::uint64_t>(*n, "eval.seed_base", 0);
   }
+  if (const ConfigNode* n = node->find("record")) eval.record = natural(*n, "eval.record", 0);
   Overrides set = overrides(node->find("set"), "eval.set");
   eval.overrides = std::move(set.assignments);
   eval.override_wheres = std::move(set.wheres);
+  eval.envs = env_tests(node->find("envs"), eval.episodes);
   return eval;
 }
 
-// configs x variants x seeds.
+enum class GridOrder { kMethodsFirst, kSeedsFirst };
+
+GridOrder grid_order(const ConfigNode* node) {
+  if (node == nullptr) return GridOrder::kMethodsFirst;
+  const std::string& value = text(*node, "order");
+  if (value == "methods_first") return GridOrder::kMethodsFirst;
+  if (value == "seeds_first") return GridOrder::kSeedsFirst;
+  throw ConfigError(node->where(), "order",
+                    fmt::format("expected methods_first or seeds_first, got '{}'{}", value,
+                                suggestion(value, {"methods_first", "seeds_first"})));
+}
+
+// configs x variants x seeds, seeds innermost unless `order: seeds_first`.
 void add_grid(const ConfigNode& root, const Overrides& common, std::vector<SweepRunSpec>& runs) {
+  const std::size_t first = runs.size();
   const ConfigNode* configs = root.find("configs");
   const ConfigNode* seeds = root.find("seeds");
   const ConfigNode* variants = root.find("variants");
   if (configs == nullptr) {
-    for (const ConfigNode* stray : {seeds, variants}) {
+    for (const ConfigNode* stray : {seeds, variants, root.find("order")}) {
       if (stray != nullptr) throw ConfigError(stray->where(), "", "a grid needs 'configs'");
     }
     return;
@@ -167,15 +205,28 @@ void add_grid(const ConfigNode& root, const Overrides& common, std::vector<Sweep
                                 overrides(&value, path));
     }
   }
+  std::vector<std::size_t> seed_index;  // of each grid run, for order: seeds_first
   for (const ConfigNode& config : list(*configs, "configs")) {
     const std::filesystem::path file = config_path(config, "configs");
     for (const auto& [variant, variant_overrides] : variant_sets) {
       const std::string method =
           variant.empty() ? file.stem().string() : file.stem().string() + "-" + variant;
-      for (const ConfigNode& seed : seed_nodes) {
-        runs.push_back(make_run(method, file, seed, "seeds", common, variant_overrides));
+      for (std::size_t s = 0; s < seed_nodes.size(); ++s) {
+        runs.push_back(make_run(method, file, seed_nodes[s], "seeds", common, variant_overrides));
+        seed_index.push_back(s);
       }
     }
+  }
+  if (grid_order(root.find("order")) == GridOrder::kSeedsFirst) {
+    // Every method at the first seed, then at the next: a long sweep stopped early still has
+    // whole rows of the table at its first seeds.
+    std::vector<std::size_t> order(seed_index.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return seed_index[a] < seed_index[b]; });
+    std::vector<SweepRunSpec> grid;
+    for (std::size_t i : order) grid.push_back(std::move(runs[first + i]));
+    std::move(grid.begin(), grid.end(), runs.begin() + static_cast<std::ptrdiff_t>(first));
   }
 }
 
@@ -197,7 +248,7 @@ void add_list(const ConfigNode& root, const Overrides& common, std::vector<Sweep
 
 SweepSpec read_sweep_file(const std::filesystem::path& file) {
   const ConfigNode root = load_config(file);
-  check_keys(root, "", {"configs", "seeds", "variants", "runs", "set", "eval"});
+  check_keys(root, "", {"configs", "seeds", "variants", "order", "runs", "set", "eval"});
   const Overrides common = overrides(root.find("set"), "set");
   SweepSpec spec;
   add_grid(root, common, spec.runs);

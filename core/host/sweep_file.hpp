@@ -6,12 +6,17 @@
 //   seeds: [0, 1, 2, 3, 4]                   # runner.seed of the grid's runs
 //   variants:                                # optional third grid axis: named --set groups
 //     lr3e-4: [high.lr=3e-4]
+//   order: seeds_first                       # optional: methods_first (the default)
 //   runs:                                    # a list of runs instead of (or after) the grid
 //     - {config: ../ppo.yaml, seed: 7, set: [low.lr=1e-4], name: ppo_lr}
 //   set: [runner.episodes=100]               # --set of every run, before its own
 //   eval: {episodes: 100, seed_base: 0, set: [env.duration=20]}   # the test of every run
+//     record: 2                              # optional: its first 2 episodes as traces
+//     envs:                                  # optional: further tests on other envs
+//       highd: {episodes: 100, set: [env.path=data/highd]}   # `mthrl eval RUN --env highd`
 //
-// The grid is configs x variants x seeds, in that order (seeds innermost). A run's row in the
+// The grid is configs x variants x seeds, in that order (seeds innermost); `order: seeds_first`
+// runs every method and variant at a seed before the next seed. A run's row in the
 // aggregate is its config's stem ("mthrl_h"), "<stem>-<variant>" in a variant, or the list
 // entry's `name`.
 
@@ -33,12 +38,27 @@ struct SweepRunSpec {
   SourceLocation seed_where;
 };
 
-// What `mthrl eval` of every run is given.
+// A further test of every run on another env, `mthrl eval RUN --env <env>` (Table III: a
+// policy trained on highway, tested on highD replay) into RUN/test-<env>; its own table is
+// <sweep dir>/aggregate-<env>.{md,csv}.
+struct SweepEnvTest {
+  std::string env;  // the env plugin
+  int episodes = 100;
+  std::vector<std::string> overrides;
+  std::vector<SourceLocation> override_wheres;
+  SourceLocation where;  // of its key
+};
+
+// What `mthrl eval` of every run is given. `record` and `envs` add outputs, not results: they are
+// not part of a run's identity, and a complete run that lacks one of them gets it (while its
+// model is there).
 struct SweepEvalSpec {
   int episodes = 100;
   std::uint64_t seed_base = 0;
   std::vector<std::string> overrides;
   std::vector<SourceLocation> override_wheres;
+  int record = 0;  // the first `record` test episodes as traces (mthrl eval --record)
+  std::vector<SweepEnvTest> envs;
 };
 
 struct SweepSpec {

@@ -110,11 +110,13 @@ std::size_t run_mpi(const SweepPlan& plan, const std::vector<std::string>& globa
   const MpiSession mpi;
   aggregates = mpi.rank() == 0;
   if (!aggregates) {
+    const StopWatcher watcher(nullptr);
     work_for_rank0(plan, global_args);
     return 0;
   }
   RunQueue queue(plan, mpi.size());
   {
+    const StopWatcher watcher(&queue);
     std::jthread own([&] { work_on(queue, plan, global_args); });
     serve(queue, mpi.size() - 1);
   }

@@ -7,7 +7,8 @@
 // its own and is never mixed with the old results; a run that did not change finds its finished
 // directory and is skipped.
 //
-//   <sweep dir>/runs/<id>/          a complete run: `mthrl train` + `mthrl eval` + sweep-run.yaml
+//   <sweep dir>/runs/<id>/          a complete run: `mthrl train` + `mthrl eval` (+ the env tests'
+//                                   test-<env>/) + sweep-run.yaml
 //   <sweep dir>/runs/<id>.partial/  a run under way (or killed, or failed); renamed when complete
 //   <sweep dir>/logs/<id>.log       the stdout and stderr of its `mthrl train` and `mthrl eval`
 
@@ -43,6 +44,10 @@ struct SweepPlan {
     return run_dir(run) / "sweep-run.yaml";
   }
   bool complete(const PlannedRun& run) const { return std::filesystem::exists(stamp(run)); }
+  // Where `mthrl eval --env <env>` of a complete run writes.
+  std::filesystem::path env_test_dir(const PlannedRun& run, const std::string& env) const {
+    return run_dir(run) / ("test-" + env);
+  }
 };
 
 // Checks every run as `mthrl train` and `mthrl eval` would (config, plugins, their combination,

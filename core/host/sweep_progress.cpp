@@ -40,6 +40,11 @@ void SweepProgress::failed(const std::string& id, const std::string& error,
   show();
 }
 
+void SweepProgress::stopped() {
+  --running_;
+  show();
+}
+
 void SweepProgress::close() const {
   if (terminal_) std::fprintf(stderr, "\n");
 }

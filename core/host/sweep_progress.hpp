@@ -17,6 +17,8 @@ class SweepProgress {
   void started();
   void done(double wall_s);
   void failed(const std::string& id, const std::string& error, const std::string& log);
+  // A run stopped by a signal: neither done nor failed (the next sweep resumes it).
+  void stopped();
   // Ends the live line.
   void close() const;
 

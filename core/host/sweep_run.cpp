@@ -3,15 +3,24 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <csignal>
 #include <fstream>
+#include <optional>
 
 #include "build_commit.hpp"
 #include "child_process.hpp"
 #include "mthrl/config/composer.hpp"
 #include "mthrl/io/atomic_file.hpp"
+#include "stop_request.hpp"
 
 namespace mthrl::host {
 namespace {
+
+RunOutcome stopped() {
+  return {.status = RunOutcome::Status::kStopped,
+          .error = "stopped; its checkpoint resumes it in the next sweep",
+          .wall_s = 0};
+}
 
 // A partial directory that `mthrl train` had set up (run.yaml is written once its config is)
 // resumes from its newest checkpoint; anything else starts anew.
@@ -29,14 +38,88 @@ std::vector<std::string> train_args(const SweepPlan& plan, const PlannedRun& run
   return args;
 }
 
-std::vector<std::string> eval_args(const SweepPlan& plan, const PlannedRun& run) {
-  std::vector<std::string> args = {"eval",        plan.partial_dir(run).string(),
-                                   "--episodes",  std::to_string(plan.eval.episodes),
+// `mthrl eval DIR` with the test's episode count and the sweep's test seeds, then `extra`, then
+// the test's overrides.
+std::vector<std::string> test_args(const SweepPlan& plan, const std::filesystem::path& dir,
+                                   int episodes, std::vector<std::string> extra,
+                                   const std::vector<std::string>& overrides) {
+  std::vector<std::string> args = {"eval",        dir.string(),
+                                   "--episodes",  std::to_string(episodes),
                                    "--seed-base", std::to_string(plan.eval.seed_base)};
-  for (const std::string& assignment : plan.eval.overrides) {
-    args.insert(args.end(), {"--set", assignment});
-  }
+  args.insert(args.end(), extra.begin(), extra.end());
+  for (const std::string& assignment : overrides) args.insert(args.end(), {"--set", assignment});
   return args;
+}
+
+// The test on the run's own env (Table II), with the traces of eval.record.
+std::vector<std::string> eval_args(const SweepPlan& plan, const std::filesystem::path& dir) {
+  std::vector<std::string> extra;
+  if (plan.eval.record > 0) extra = {"--record", std::to_string(plan.eval.record)};
+  return test_args(plan, dir, plan.eval.episodes, extra, plan.eval.overrides);
+}
+
+// The test on another env of eval.envs (Table III's highd), into test-<env>/.
+std::vector<std::string> env_test_args(const SweepPlan& plan, const std::filesystem::path& dir,
+                                       const SweepEnvTest& test) {
+  return test_args(plan, dir, test.episodes, {"--env", test.env}, test.overrides);
+}
+
+// Runs `mthrl` with each of `verbs` in turn into the run's log, stopping at the first that fails
+// or is stopped; nullopt when all succeed.
+std::optional<RunOutcome> run_verbs(const SweepPlan& plan, const PlannedRun& run,
+                                    const std::vector<std::vector<std::string>>& verbs,
+                                    const std::vector<std::string>& global_args) {
+  for (const auto& verb : verbs) {
+    if (stop_signal() != 0) return stopped();
+    std::vector<std::string> args = global_args;
+    args.insert(args.end(), verb.begin(), verb.end());
+    const int status = run_self(args, plan.log_file(run));
+    if (status == 128 + SIGINT || status == 128 + SIGTERM) return stopped();
+    if (status != 0) {
+      const std::string line = last_log_line(plan.log_file(run));
+      return RunOutcome{.status = RunOutcome::Status::kFailed,
+                        .error = fmt::format("mthrl {} exited with {}{}{}", verb.front(), status,
+                                             line.empty() ? "" : ": ", line),
+                        .wall_s = 0};
+    }
+  }
+  return std::nullopt;
+}
+
+// The env tests that a complete run lacks (its test-<env>/episodes.csv).
+std::vector<const SweepEnvTest*> missing_env_tests(const SweepPlan& plan, const PlannedRun& run) {
+  std::vector<const SweepEnvTest*> missing;
+  for (const SweepEnvTest& test : plan.eval.envs) {
+    if (!std::filesystem::exists(plan.env_test_dir(run, test.env) / "episodes.csv")) {
+      missing.push_back(&test);
+    }
+  }
+  return missing;
+}
+
+// Whether a complete run lacks the traces of eval.record (added to the sweep after it was run).
+bool missing_traces(const SweepPlan& plan, const PlannedRun& run) {
+  return plan.eval.record > 0 &&
+         !std::filesystem::exists(plan.run_dir(run) / "test" / "traces" /
+                                  fmt::format("episode_{}.json", plan.eval.record - 1));
+}
+
+// A complete run that lacks an output added to the sweep after it was run (an env test, the
+// traces): the tests again, from its model. They are deterministic, so the test's files come out
+// the same.
+RunOutcome complete_outputs(const SweepPlan& plan, const PlannedRun& run,
+                            const std::vector<std::string>& global_args) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::vector<std::string>> verbs;
+  if (missing_traces(plan, run)) verbs.push_back(eval_args(plan, plan.run_dir(run)));
+  for (const SweepEnvTest* test : missing_env_tests(plan, run)) {
+    verbs.push_back(env_test_args(plan, plan.run_dir(run), *test));
+  }
+  if (const auto failed = run_verbs(plan, run, verbs, global_args)) return *failed;
+  return {
+      .status = RunOutcome::Status::kDone,
+      .error = {},
+      .wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
 }
 
 void write_stamp(const SweepPlan& plan, const PlannedRun& run, double wall_s) {
@@ -50,10 +133,19 @@ void write_stamp(const SweepPlan& plan, const PlannedRun& run, double wall_s) {
 
 }  // namespace
 
+bool has_work(const SweepPlan& plan, const PlannedRun& run) {
+  if (!plan.complete(run)) return true;
+  return (missing_traces(plan, run) || !missing_env_tests(plan, run).empty()) &&
+         std::filesystem::exists(plan.run_dir(run) / "model");
+}
+
 RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
                        const std::vector<std::string>& global_args) {
   const PlannedRun& run = plan.runs.at(index);
-  if (plan.complete(run)) return {.status = RunOutcome::Status::kSkipped, .error = {}, .wall_s = 0};
+  if (plan.complete(run)) {
+    if (has_work(plan, run)) return complete_outputs(plan, run, global_args);
+    return {.status = RunOutcome::Status::kSkipped, .error = {}, .wall_s = 0};
+  }
   const auto start = std::chrono::steady_clock::now();
   try {
     if (!resumable(plan, run)) {
@@ -61,18 +153,12 @@ RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
       std::filesystem::create_directories(plan.log_file(run).parent_path());
       std::filesystem::remove(plan.log_file(run));
     }
-    for (const auto& verb : {train_args(plan, run), eval_args(plan, run)}) {
-      std::vector<std::string> args = global_args;
-      args.insert(args.end(), verb.begin(), verb.end());
-      const int status = run_self(args, plan.log_file(run));
-      if (status != 0) {
-        const std::string line = last_log_line(plan.log_file(run));
-        return {.status = RunOutcome::Status::kFailed,
-                .error = fmt::format("mthrl {} exited with {}{}{}", verb.front(), status,
-                                     line.empty() ? "" : ": ", line),
-                .wall_s = 0};
-      }
+    std::vector<std::vector<std::string>> verbs = {train_args(plan, run),
+                                                   eval_args(plan, plan.partial_dir(run))};
+    for (const SweepEnvTest& test : plan.eval.envs) {
+      verbs.push_back(env_test_args(plan, plan.partial_dir(run), test));
     }
+    if (const auto failed = run_verbs(plan, run, verbs, global_args)) return *failed;
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     write_stamp(plan, run, wall_s);

@@ -15,11 +15,16 @@
 namespace mthrl::host {
 
 struct RunOutcome {
-  enum class Status { kDone, kSkipped, kFailed };
+  // kStopped: stopped by SIGINT or SIGTERM, its training checkpointed; the next sweep resumes it.
+  enum class Status { kDone, kSkipped, kFailed, kStopped };
   Status status = Status::kDone;
   std::string error;  // kFailed: the failing command's last line of output
   double wall_s = 0;
 };
+
+// Whether the run has anything left to do: it is not complete, or it is but lacks an env test or
+// the traces of eval.record (added to the sweep file later) and still has its model to run them.
+bool has_work(const SweepPlan& plan, const PlannedRun& run);
 
 // `global_args` are the host options the children need (--plugin-dir ...). Never throws for a
 // failure of the run itself: that is the outcome.

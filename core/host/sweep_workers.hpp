@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sweep_plan.hpp"
@@ -23,9 +24,11 @@ class RunQueue {
   // The runs of `plan` not complete yet, in sweep order; `slots` run at once.
   RunQueue(const SweepPlan& plan, int slots);
 
-  // The index of the next run to start, or nullopt when none is left.
+  // The index of the next run to start, or nullopt when none is left or the sweep stops.
   std::optional<std::size_t> next();
   void finish(std::size_t index, const RunOutcome& outcome);
+  // Starts no more runs.
+  void stop();
   // The runs that failed so far; and ends the progress line.
   std::size_t close();
 
@@ -33,8 +36,19 @@ class RunQueue {
   std::mutex mutex_;
   const SweepPlan& plan_;
   std::deque<std::size_t> pending_;
+  bool stopping_ = false;
   SweepProgress progress_;
   std::size_t failed_ = 0;
+};
+
+// While a sweep runs: once a stop is asked for (stop_request.hpp), `queue` (when given) starts no
+// more runs and the runs under way get the signal, so that each checkpoints and stops.
+class StopWatcher {
+ public:
+  explicit StopWatcher(RunQueue* queue);
+
+ private:
+  std::jthread thread_;  // polls every 50 ms; joined on destruction
 };
 
 // Runs the queue's runs one after another until it is empty.

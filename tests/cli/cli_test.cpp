@@ -194,9 +194,18 @@ TEST(Configs, EveryShippedConfigValidates) {
 }
 
 // Every shipped sweep file plans: each of its runs validates (`mthrl sweep --list` runs nothing).
+// From a scratch directory that holds what table2.yaml's highD-format test reads, made by the
+// command its comment gives.
 TEST(Configs, EveryShippedSweepFilePlans) {
   if (!kAllPlugins) GTEST_SKIP() << kNeedsAllPlugins;
   const std::filesystem::path configs = std::filesystem::path(MTHRL_SOURCE_DIR) / "configs";
+  const std::filesystem::path here = std::filesystem::current_path();
+  const std::filesystem::path root = testing::scratch_dir("root");
+  std::filesystem::current_path(root);
+  ASSERT_EQ(run_host({"export-highd", "--out", "data/highd-synthetic", "--episodes", "8",
+                      "--duration", "60", "--vc-ratio", "0.5", "--seed", "7"})
+                .status,
+            0);
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(configs / "sweeps")) {
     const auto out = testing::scratch_dir() / "sweep";
@@ -205,7 +214,8 @@ TEST(Configs, EveryShippedSweepFilePlans) {
     EXPECT_FALSE(std::filesystem::exists(out)) << entry.path();
     ++checked;
   }
-  EXPECT_GE(checked, 2);  // table2.yaml, smoke.yaml
+  std::filesystem::current_path(here);
+  EXPECT_GE(checked, 3);  // table2.yaml, tuning.yaml, smoke.yaml
 }
 
 // Each bundled plugin's README names every key the plugin declares, so the documented keys stay

@@ -69,12 +69,44 @@ TEST(Plot, DrawsOneCurveWithASeedBandPerMethodOfASweep) {
   const std::filesystem::path sweep = testing::scratch_dir("sweep");
   evaluated_run(sweep / "runs" / "mthrl_h-s0", "0");
   evaluated_run(sweep / "runs" / "mthrl_h-s1", "1");
+  // A run under way is not drawn, and a method without a training (the rule reference) is
+  // left out of Fig. 3 only.
+  evaluated_run(sweep / "runs" / "ppo-s0.partial", "0");
+  const std::filesystem::path rule = sweep / "runs" / "idm_stanley-s0";
+  ASSERT_EQ(run_host({"train", shipped_config("idm_stanley"), "--run-dir", rule.string(), "--set",
+                      "runner.episodes=0"})
+                .status,
+            0);
+  ASSERT_EQ(run_host({"eval", rule.string(), "--episodes", "1", "--set", "env.duration=10"}).status,
+            0);
+  // A run kept as a results directory keeps: no weights, no steps.csv.
+  std::filesystem::remove_all(sweep / "runs" / "mthrl_h-s1" / "model");
+  std::filesystem::remove(sweep / "runs" / "mthrl_h-s1" / "test" / "steps.csv");
   const std::filesystem::path out = testing::scratch_dir("plots") / "figures";
   const HostRun plot = run_host({"plot", sweep.string(), "--out", out.string()});
   ASSERT_EQ(plot.status, 0) << plot.err;
   expect_figures(out);
-  EXPECT_FALSE(std::filesystem::exists(out / "data" / "training_1.dat"));  // one method
-  EXPECT_THAT(read(out / "data" / "fig3_training.gp"), HasSubstr("title \"mthrl_h\""));
+  EXPECT_THAT(plot.out, HasSubstr("(Fig. 3 without idm_stanley: no progress.csv rows)"));
+  const std::string fig3 = read(out / "data" / "fig3_training.gp");
+  EXPECT_THAT(fig3, HasSubstr("title \"mthrl_h\""));
+  EXPECT_THAT(fig3, ::testing::Not(HasSubstr("idm_stanley")));
+  EXPECT_THAT(fig3, ::testing::Not(HasSubstr("ppo")));
+  EXPECT_THAT(read(out / "data" / "fig6_ttc.gp"), HasSubstr("idm_stanley T"));
+  // Fig. 6: one box of TTC-C and one of TTC-T, ordered whisker <= q1 <= median <= q3 <= whisker.
+  const std::vector<std::string> boxes = lines(read(out / "data" / "ttc_0.dat"));
+  ASSERT_EQ(boxes.size(), 3u);
+  for (std::size_t k = 1; k < 3; ++k) {
+    std::istringstream row(boxes[k]);
+    double index = 0, low = 0, q1 = 0, median = 0, q3 = 0, high = 0;
+    row >> index >> low >> q1 >> median >> q3 >> high;
+    EXPECT_EQ(index, static_cast<double>(k - 1));
+    EXPECT_LE(low, q1);
+    EXPECT_LE(q1, median);
+    EXPECT_LE(median, q3);
+    EXPECT_LE(q3, high);
+    EXPECT_GE(low, 0);
+    EXPECT_LE(high, 10);
+  }
 }
 
 TEST(Plot, RefusesADirectoryWithNothingToPlot) {

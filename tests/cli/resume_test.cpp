@@ -4,9 +4,12 @@
 // an uninterrupted run, byte for byte. A diverging learner stops the run and keeps the last good
 // checkpoint.
 
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <thread>
@@ -154,9 +157,10 @@ TEST_F(Resume, NoUsableCheckpointIsAnError) {
   EXPECT_EQ(lines(resumed.err).size(), 2u) << resumed.err;  // "resuming ..." and the error
 }
 
-TEST_F(Resume, SigtermEndsTheEpisodeWritesACheckpointAndExits143) {
+TEST_F(Resume, SigtermAfterAnEpisodeCutsItsValidationShortAndTheResumeRunsIt) {
   const fs::path dir = testing::scratch_dir("run") / "run";
-  // The process sends itself SIGTERM after episode 4's row: the handler's path, deterministically.
+  // The process sends itself SIGTERM after episode 4's row, before the validation due after it:
+  // the handler's path, deterministically. The validation is not logged, and runs on resume.
   const HostRun stopped = run_crashing_at("sigterm:4", train_args(dir));
   EXPECT_EQ(stopped.status, 128 + SIGTERM) << stopped.err;
   EXPECT_THAT(stopped.err, HasSubstr("stopped by SIGTERM after episode 4; checkpoint written"));
@@ -164,6 +168,61 @@ TEST_F(Resume, SigtermEndsTheEpisodeWritesACheckpointAndExits143) {
   const HostRun resumed = resume(dir);
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_EQ(output(dir), reference());
+}
+
+// SIGTERM in the middle of an episode (of the reference's 131 steps, 119 do not end an episode: the
+// 13th of those is in episode 1, before either level trains; the 52nd in episode 5, both training;
+// the 110th in episode 11): the step ends, the
+// checkpoint holds the episode's progress, and the resume goes on from the next step.
+TEST_F(Resume, SigtermInTheMiddleOfAnEpisodeStopsAfterTheStepAndTheResumeIsBitIdentical) {
+  for (const int step : {13, 52, 110}) {
+    const fs::path dir = testing::scratch_dir("run") / fmt::format("run{}", step);
+    const HostRun stopped = run_crashing_at(fmt::format("sigterm-step:{}", step), train_args(dir));
+    EXPECT_EQ(stopped.status, 128 + SIGTERM) << stopped.err;
+    EXPECT_THAT(stopped.err, HasSubstr("stopped by SIGTERM in training episode"));
+    EXPECT_THAT(stopped.err, HasSubstr("(its steps so far are in the checkpoint)"));
+    const HostRun resumed = resume(dir);
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    // From the checkpoint in the middle of the episode, not from an older one.
+    EXPECT_THAT(resumed.err, HasSubstr("resumed in the middle of training episode"));
+    EXPECT_THAT(resumed.err, ::testing::Not(HasSubstr("unusable")));
+    EXPECT_EQ(output(dir), reference()) << "stopped at step " << step;
+  }
+}
+
+// The same on highD-format replay: the highd env's state (its episode's traffic, the reactive
+// vehicles' simulated part) carries a run through a stop in the middle of an episode (the
+// untrained PPO's 4 episodes last 46 steps; the 25th that does not end one is in episode 3).
+TEST_F(Resume, ARunOnHighdReplayResumesBitIdenticallyFromTheMiddleOfAnEpisode) {
+  const fs::path data = testing::scratch_dir("highd") / "recording";
+  ASSERT_EQ(run_host({"export-highd", "--out", data.string(), "--duration", "60"}).status, 0);
+  const auto args = [&](const fs::path& dir) {
+    std::vector<std::string> a = {"train", testing::shipped_config("ppo"), "--run-dir",
+                                  dir.string()};
+    for (const std::string& set :
+         {std::string("env={plugin: highd}"), "env.path=" + data.string(),
+          std::string("env.reactive=true"), std::string("runner.episodes=4"),
+          std::string("runner.eval_every=2"), std::string("runner.eval_episodes=1"),
+          std::string("runner.checkpoint_every=1"), std::string("low.rollout=64"),
+          std::string("low.epochs=2"), std::string("low.minibatches=2"),
+          std::string("low.actor.hidden=[32]"), std::string("low.critic.hidden=[32]")}) {
+      a.insert(a.end(), {"--set", set});
+    }
+    return a;
+  };
+  const fs::path whole = testing::scratch_dir("whole") / "run";
+  const HostRun uninterrupted = run_host(args(whole));
+  ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.err;
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  const HostRun stopped = run_crashing_at("sigterm-step:25", args(dir));
+  ASSERT_EQ(stopped.status, 128 + SIGTERM) << stopped.err;
+  const HostRun resumed = resume(dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_THAT(resumed.err, HasSubstr("resumed in the middle of training episode"));
+  EXPECT_EQ(without_column(read(dir / "progress.csv"), 3),
+            without_column(read(whole / "progress.csv"), 3));
+  EXPECT_EQ(without_column(read(dir / "eval.csv"), 2), without_column(read(whole / "eval.csv"), 2));
+  EXPECT_EQ(read(dir / "model" / "low.state"), read(whole / "model" / "low.state"));
 }
 
 TEST_F(Resume, AKillFromOutsideAtAnArbitraryMomentCostsOnlyTheEpisodesSinceTheCheckpoint) {
@@ -179,6 +238,28 @@ TEST_F(Resume, AKillFromOutsideAtAnArbitraryMomentCostsOnlyTheEpisodesSinceTheCh
   }
   ::kill(-pid, SIGKILL);
   ::waitpid(pid, &status, 0);
+  const HostRun resumed = resume(dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(output(dir), reference());
+}
+
+TEST_F(Resume, ARunThatAnotherProcessTrainsIsRefused) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  ASSERT_EQ(run_crashing_at("sigterm:4", train_args(dir)).status, 128 + SIGTERM);
+  {
+    // This test process holds the run's lock, as a second `mthrl train` would.
+    const int fd = ::open((dir / "train.lock").c_str(), O_RDWR);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+    ASSERT_EQ(::ftruncate(fd, 0), 0);
+    ASSERT_EQ(::write(fd, "4242", 4), 4);
+    const HostRun refused = resume(dir);
+    ::close(fd);
+    EXPECT_EQ(refused.status, 2);
+    EXPECT_EQ(refused.err, "mthrl: " + dir.string() +
+                               ": another mthrl train (pid 4242) is training this run; wait for "
+                               "it or stop it first\n");
+  }
   const HostRun resumed = resume(dir);
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_EQ(output(dir), reference());

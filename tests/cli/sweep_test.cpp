@@ -48,6 +48,16 @@ HostRun sweep(const fs::path& file, const fs::path& out, std::vector<std::string
   return run_host(args, launcher);
 }
 
+// MTHRL-H over `seeds`, trained for `episodes` episodes of at most 20 s, tested on
+// `test_episodes` of at most 10 s.
+fs::path mthrl_h_sweep(const std::string& seeds, int episodes, int test_episodes) {
+  return sweep_file(
+      fmt::format("configs: [{}]\nseeds: {}\n"
+                  "set: [runner.episodes={}, runner.eval_every=0, env.duration=20]\n"
+                  "eval: {{episodes: {}, set: [env.duration=10]}}\n",
+                  shipped_config("mthrl_h"), seeds, episodes, test_episodes));
+}
+
 // The directories under out/runs/, by name.
 std::vector<std::string> run_dirs(const fs::path& out) {
   std::vector<std::string> names;
@@ -159,11 +169,7 @@ TEST(Sweep, MpirunWithTwoRanksAggregatesExactlyAsASerialRun) {
 
 TEST(Sweep, AKilledSweepFinishesOnARerunWithoutRedoingFinishedRuns) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const fs::path file =
-      sweep_file(fmt::format("configs: [{}]\nseeds: [0, 1, 2]\n"
-                             "set: [runner.episodes=100, runner.eval_every=0, env.duration=20]\n"
-                             "eval: {{episodes: 2, set: [env.duration=10]}}\n",
-                             shipped_config("mthrl_h")));
+  const fs::path file = mthrl_h_sweep("[0, 1, 2]", 100, 2);
   const fs::path out = testing::scratch_dir("out") / "sweep";
   const pid_t pid = start_host({"sweep", file.string(), "--out", out.string(), "--workers", "1"},
                                testing::scratch_dir("log") / "log");
@@ -204,6 +210,46 @@ TEST(Sweep, AKilledSweepFinishesOnARerunWithoutRedoingFinishedRuns) {
   EXPECT_THAT(read_file(out / "aggregate.md"), HasSubstr("Runs: 3 of 3 complete"));
 }
 
+TEST(Sweep, SigtermStopsTheSweepAndItsRunWithACheckpointAndARerunResumesIt) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const fs::path file = mthrl_h_sweep("[0, 1]", 200, 1);
+  const fs::path out = testing::scratch_dir("out") / "sweep";
+  const fs::path log = testing::scratch_dir("log") / "log";
+  const pid_t pid =
+      start_host({"sweep", file.string(), "--out", out.string(), "--workers", "1"}, log);
+  ASSERT_GT(pid, 0);
+  // SIGTERM to the sweep alone, once its first run is training: the sweep passes it on.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  fs::path partial;
+  while (partial.empty() && std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(out / "runs")) {
+      for (const auto& entry : fs::directory_iterator(out / "runs")) {
+        if (lines(read_file(entry.path() / "progress.csv")).size() > 2) partial = entry.path();
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_FALSE(partial.empty()) << "the first run never trained";
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_THAT(read_file(log), HasSubstr("mthrl: sweep stopped by SIGTERM: 0 of 2 runs complete"));
+  EXPECT_EQ(partial.extension(), ".partial");
+  const fs::path run_log = out / "logs" / (partial.stem().string() + ".log");
+  // Wherever the signal found it: between two steps, or between an episode and the next.
+  EXPECT_THAT(read_file(run_log),
+              ::testing::ContainsRegex("stopped by SIGTERM (after episode|in training episode) "
+                                       "[0-9]+.*; checkpoint written"));
+  EXPECT_EQ(run_dirs(out).size(), 1u);  // the second run never started
+
+  const HostRun rerun = sweep(file, out, {"--workers", "1"});
+  ASSERT_EQ(rerun.status, 0) << rerun.err;
+  EXPECT_THAT(read_file(run_log), HasSubstr("resuming"));
+  EXPECT_THAT(read_file(out / "aggregate.md"), HasSubstr("Runs: 2 of 2 complete"));
+}
+
 TEST(Sweep, AFailedRunIsReportedWithItsErrorAndDoesNotStopTheOthers) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path file = sweep_file(small_sweep());
@@ -228,6 +274,115 @@ TEST(Sweep, AFailedRunIsReportedWithItsErrorAndDoesNotStopTheOthers) {
   EXPECT_EQ(rerun.status, 0) << rerun.err;
   EXPECT_THAT(rerun.err, StartsWith("sweep: 3/4 runs done, 0 running, 0 failed"));
   EXPECT_THAT(read_file(out / "aggregate.md"), HasSubstr("Runs: 4 of 4 complete"));
+}
+
+// The run ids that `--list` prints, in the sweep's order, without their hash.
+std::vector<std::string> listed_runs(const fs::path& file) {
+  std::vector<std::string> runs;
+  for (const std::string& line :
+       lines(sweep(file, testing::scratch_dir("list") / "s", {"--list"}).out)) {
+    const std::string id = line.substr(line.find('\t') + 1);
+    runs.push_back(id.substr(0, id.rfind('-')));
+  }
+  return runs;
+}
+
+TEST(Sweep, SeedsFirstRunsEveryMethodAtASeedBeforeTheNextSeed) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  EXPECT_EQ(listed_runs(sweep_file(small_sweep())),
+            (std::vector<std::string>{"mthrl_h-s0", "mthrl_h-s1", "ppo-s0", "ppo-s1"}));
+  EXPECT_EQ(listed_runs(sweep_file(small_sweep() + "order: seeds_first\n")),
+            (std::vector<std::string>{"mthrl_h-s0", "ppo-s0", "mthrl_h-s1", "ppo-s1"}));
+  const fs::path file = sweep_file(small_sweep() + "order: seed_first\n");
+  const HostRun refused = sweep(file, testing::scratch_dir("out") / "sweep");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr(":5:8: order: expected methods_first or seeds_first, got "
+                                     "'seed_first'; did you mean 'seeds_first'?"));
+}
+
+TEST(Sweep, TheValidationOfTheRunsIsTabledForTuning) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const fs::path file = sweep_file(
+      fmt::format("configs: [{}]\nseeds: [0, 1]\n"
+                  "set: [runner.episodes=4, runner.eval_every=1, runner.eval_episodes=1, "
+                  "env.duration=5]\neval: {{episodes: 1, set: [env.duration=5]}}\n",
+                  shipped_config("ppo")));
+  const fs::path out = testing::scratch_dir("out") / "sweep";
+  const HostRun run = sweep(file, out);
+  ASSERT_EQ(run.status, 0) << run.err;
+  // Each run's late TR: the mean of its last 3 of 4 validations; the row: their mean.
+  double late = 0;
+  for (const std::string& dir : run_dirs(out)) {
+    const std::vector<std::string> rows = lines(read_file(out / "runs" / dir / "eval.csv"));
+    ASSERT_EQ(rows.size(), 5u) << dir;
+    for (std::size_t r = 2; r < 5; ++r) {
+      const std::string& row = rows[r];
+      std::size_t at = 0;
+      for (int c = 0; c < 3; ++c) at = row.find(',', at) + 1;  // episode,episodes,wall_s,TR
+      late += std::stod(row.substr(at)) / 6;
+    }
+  }
+  const std::vector<std::string> table = lines(read_file(out / "validation.csv"));
+  ASSERT_EQ(table.size(), 2u);
+  EXPECT_EQ(table[0], "method,runs,TR_late,CR_episode_late,TR_last,last_episode");
+  EXPECT_THAT(table[1], StartsWith("ppo,2,"));
+  EXPECT_NEAR(std::stod(table[1].substr(6)), late, 1e-9);
+  EXPECT_THAT(table[1], ::testing::EndsWith(",4"));
+  const std::string aggregate = read_file(out / "aggregate.md");
+  EXPECT_THAT(aggregate, HasSubstr("| Method | runs | TR, last 3 |"));
+  // The driving checks pool the test steps of both runs: one test episode of at most 50 steps each.
+  EXPECT_THAT(aggregate,
+              HasSubstr("| Method | test steps | below 5 m/s | abs(heading) p99 [deg] |"));
+  EXPECT_THAT(aggregate, ::testing::ContainsRegex(
+                             "\\| ppo \\| [0-9]+ \\| [0-9.]+% \\| [0-9]+ \\| [0-9]+ \\|"));
+}
+
+TEST(Sweep, TracesAndAnEnvTestAddedLaterAreMadeFromTheCompleteRunsWithoutTraining) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const fs::path data = testing::scratch_dir("highd") / "recording";
+  ASSERT_EQ(run_host({"export-highd", "--out", data.string(), "--duration", "30"}).status, 0);
+  const std::string base = fmt::format(
+      "configs: [{}]\nseeds: [0, 1]\nset: [runner.episodes=2, runner.eval_every=0, "
+      "env.duration=5]\n",
+      shipped_config("ppo"));
+  const fs::path out = testing::scratch_dir("out") / "sweep";
+  const HostRun first =
+      sweep(sweep_file(base + "eval: {episodes: 2, set: [env.duration=5]}\n"), out);
+  ASSERT_EQ(first.status, 0) << first.err;
+  const std::vector<std::string> dirs = run_dirs(out);
+  ASSERT_EQ(dirs.size(), 2u);
+  const fs::path test = out / "runs" / dirs[0] / "test";
+  EXPECT_FALSE(fs::exists(test / "traces"));
+  const auto stamped = fs::last_write_time(out / "runs" / dirs[0] / "sweep-run.yaml");
+  const std::string episodes = read_file(test / "episodes.csv");
+
+  const HostRun second = sweep(
+      sweep_file(base + fmt::format("eval:\n  episodes: 2\n  record: 1\n  set: [env.duration=5]\n"
+                                    "  envs:\n    highd: {{episodes: 3, set: [env.path={}]}}\n",
+                                    data.string())),
+      out);
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_EQ(run_dirs(out), dirs);  // the same runs: record and envs are not in their identity
+  EXPECT_EQ(fs::last_write_time(out / "runs" / dirs[0] / "sweep-run.yaml"), stamped);
+  // The traces of `record`, from the same test again: its results come out the same.
+  EXPECT_TRUE(fs::exists(test / "traces" / "episode_0.json"));
+  EXPECT_FALSE(fs::exists(test / "traces" / "episode_1.json"));
+  EXPECT_EQ(read_file(test / "episodes.csv"), episodes);
+  for (const std::string& dir : dirs) {
+    EXPECT_EQ(lines(read_file(out / "runs" / dir / "test-highd" / "episodes.csv")).size(), 4u);
+  }
+  const std::string table = read_file(out / "aggregate-highd.md");
+  EXPECT_THAT(table, HasSubstr("On the highd env (`mthrl eval RUN --env highd`, no retraining)"));
+  EXPECT_THAT(table, HasSubstr("ppo (seeds 0, 1: 6 test episodes)"));
+  EXPECT_THAT(read_file(out / "aggregate-highd.csv"), StartsWith("stat,method,TR,"));
+
+  // A recording that is not there is refused before anything runs: the env plugin's one line.
+  const HostRun refused =
+      sweep(sweep_file(base + "eval:\n  envs:\n    highd: {set: [env.path=/nonexistent]}\n"), out);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr("env plugin 'highd' failed to create: highd: /nonexistent is "
+                                     "not a directory"));
+  EXPECT_EQ(lines(refused.err).size(), 1u) << refused.err;
 }
 
 TEST(Sweep, AChangedConfigGetsNewRunsAndIsNeverMixedWithTheOld) {

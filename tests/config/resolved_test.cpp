@@ -35,6 +35,18 @@ TEST_F(ResolvedTest, ListsEveryKeyWithDefaultsAndRoundTrips) {
   }
 }
 
+TEST_F(ResolvedTest, HasAShapingSectionOnlyWhereTheConfigHasOne) {
+  const std::string head = "high: {plugin: fixture}\n";
+  EXPECT_EQ(resolved_config(validate(write("c.yaml", head)), registry_).find("shaping"), nullptr);
+  const ExperimentConfig config = validate(write("c.yaml", head + "shaping: {}\n"));
+  const ConfigNode resolved = resolved_config(config, registry_);
+  ASSERT_NE(resolved.find("shaping"), nullptr);
+  EXPECT_EQ(resolved.find("shaping")->find("guidance_tracking")->text(), "0");
+  auto out = dir_ / "resolved.yaml";
+  write_resolved_config(out, config, registry_);
+  EXPECT_EQ(validate(out).shaping->values(), config.shaping->values());
+}
+
 TEST_F(ResolvedTest, WritingReplacesTheFileAtomically) {
   auto out = dir_ / "resolved.yaml";
   testing::write_file(out, "old contents\n");

@@ -64,7 +64,22 @@ TEST_F(SchemaTest, UnknownSectionSuggestsTheClosest) {
   EXPECT_EQ(error_at("hihg:\n  plugin: fixture\n"),
             "1:1: hihg: unknown section; did you mean 'high'?");
   EXPECT_EQ(error_at("high: {plugin: fixture}\nzzz: 1\n"),
-            "2:1: zzz: unknown section; expected one of: env, guidance, high, low, safety, runner");
+            "2:1: zzz: unknown section; expected one of: env, guidance, high, low, safety, runner, "
+            "shaping");
+}
+
+TEST_F(SchemaTest, TheShapingSectionIsOptionalAndStrict) {
+  const std::string head = "high: {plugin: fixture}\n";
+  EXPECT_FALSE(validate(write("c.yaml", head)).shaping.has_value());
+  const ExperimentConfig config =
+      validate(write("c.yaml", head + "shaping:\n  guidance_tracking: 0.25\n"));
+  ASSERT_TRUE(config.shaping.has_value());
+  EXPECT_EQ(config.shaping->values().at("guidance_tracking"), Value(0.25));
+  EXPECT_EQ(error_at(head + "shaping:\n  guidance_traking: 1\n"),
+            "3:3: shaping.guidance_traking: unknown key for the shaping section; did you mean "
+            "'guidance_tracking'?");
+  EXPECT_EQ(error_at(head + "shaping: {guidance_tracking: -1}\n"),
+            "2:30: shaping.guidance_tracking: must be >= 0, got -1");
 }
 
 TEST_F(SchemaTest, MissingPluginNamesTheAvailableOnes) {

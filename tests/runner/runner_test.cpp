@@ -329,6 +329,51 @@ std::string model_bytes(const Runner& runner) {
   return out.str();
 }
 
+// training_reward - scoring_reward of every step of one greedy episode (no learning, so the
+// shaping cannot change what the policies do), and what the guidance tracking term should be at
+// the guidance the step left.
+struct ShapingProbe {
+  std::vector<double> added, expected_tracking;
+  bool ended_early = false;  // before the env's 10 s: by a violation (there is no safety module)
+};
+
+ShapingProbe shaping_probe(const Shaping& shaping) {
+  Fixture f;
+  RunnerOptions options{.seed = 4, .n_max = kNMax};
+  options.shaping = shaping;
+  Runner runner(f.hierarchy(), options);
+  ShapingProbe probe;
+  runner.set_step_sink([&](const metrics::StepSample& s) {
+    probe.added.push_back(s.training_reward - s.scoring_reward);
+    probe.expected_tracking.push_back(-shaping.guidance_tracking *
+                                      lateral_tracking_error(*runner.current_guidance()));
+  });
+  const EpisodeResult r = runner.run_episode(Runner::training_seed(4, 0), ActMode::kGreedy);
+  probe.ended_early = r.metrics.time_s < 10 - 1e-9;
+  return probe;
+}
+
+TEST(Runner, TheViolationTermIsAddedAtTheViolatingStepOnly) {
+  const ShapingProbe p = shaping_probe({.violation = -40});
+  ASSERT_TRUE(p.ended_early);  // this seed's untrained low level leaves the road
+  for (std::size_t i = 0; i + 1 < p.added.size(); ++i) EXPECT_EQ(p.added[i], 0.0) << i;
+  EXPECT_NEAR(p.added.back(), -40.0, 1e-12);
+}
+
+TEST(Runner, TheGuidanceTrackingTermIsInTheTrainingRewardOnly) {
+  const ShapingProbe none = shaping_probe({}), some = shaping_probe({.guidance_tracking = 0.5});
+  ASSERT_FALSE(none.added.empty());
+  ASSERT_EQ(some.added.size(), none.added.size());
+  for (double d : none.added) EXPECT_EQ(d, 0.0);  // the paper's reward, exactly
+  double total = 0;
+  for (std::size_t i = 0; i < some.added.size(); ++i) {
+    EXPECT_NEAR(some.added[i], some.expected_tracking[i], 1e-12) << "step " << i;
+    EXPECT_LE(some.added[i], 0.0);
+    total += some.added[i];
+  }
+  EXPECT_LT(total, 0.0);  // the ego is off its path somewhere in the episode
+}
+
 TEST(Runner, TheSameSeedGivesTheSameRun) {
   Fixture a, b;
   Runner first(a.hierarchy(), {.seed = 9, .n_max = 3});

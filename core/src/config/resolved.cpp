@@ -3,6 +3,7 @@
 #include "mthrl/io/atomic_file.hpp"
 #include "mthrl/registry.hpp"
 #include "mthrl/runner/runner_options.hpp"
+#include "mthrl/runner/shaping.hpp"
 
 namespace mthrl {
 namespace {
@@ -57,6 +58,12 @@ ConfigNode resolved_config(const ExperimentConfig& config, const Registry& regis
   ConfigNode runner = ConfigNode::map(kResolved);
   put_keys(runner, runner::runner_keys(), config.runner);
   root.set("runner", std::move(runner), kResolved);
+  // Only where the config has one: a config without shaping resolves as before it existed.
+  if (config.shaping) {
+    ConfigNode shaping = ConfigNode::map(kResolved);
+    put_keys(shaping, runner::shaping_keys(), *config.shaping);
+    root.set("shaping", std::move(shaping), kResolved);
+  }
   return root;
 }
 

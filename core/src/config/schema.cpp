@@ -13,6 +13,7 @@
 #include "mthrl/config/suggest.hpp"
 #include "mthrl/registry.hpp"
 #include "mthrl/runner/runner_options.hpp"
+#include "mthrl/runner/shaping.hpp"
 
 namespace mthrl {
 namespace {
@@ -230,6 +231,7 @@ ExperimentConfig validate_experiment(const ConfigNode& root, const Registry& reg
   std::vector<std::string> section_names;
   for (const auto& rule : section_rules()) section_names.push_back(rule.name);
   section_names.push_back("runner");
+  section_names.push_back("shaping");
   for (const auto& [key, value] : root.entries()) {
     bool known = std::find(section_names.begin(), section_names.end(), key) != section_names.end();
     if (!known) {
@@ -240,6 +242,10 @@ ExperimentConfig validate_experiment(const ConfigNode& root, const Registry& reg
 
   ExperimentConfig config;
   config.runner = validate_runner_section(root.find("runner"));
+  if (const ConfigNode* shaping = root.find("shaping")) {
+    static const std::vector<KeySpec> keys = runner::shaping_keys();
+    config.shaping = validate_keys(*shaping, "shaping", keys, "the shaping section", false);
+  }
   for (const auto& rule : section_rules()) {
     const ConfigNode* section = root.find(rule.name);
     if (section == nullptr) continue;

@@ -6,6 +6,9 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "mthrl/driving/math.hpp"
+#include "mthrl/rl/state_io.hpp"
+
 namespace mthrl::metrics {
 namespace {
 
@@ -34,6 +37,33 @@ void EpisodeMetrics::begin(const DrivingScene& scene) {
   reference_lane_ = lane_ = scene.ego().lane;
 }
 
+void EpisodeMetrics::visit_state(rl::StateVisitor& v) {
+  v.flag("started", started_);
+  v.integer("steps", sums_.steps);
+  for (const auto& [name, value] : {std::pair{"time", &sums_.time},
+                                    {"tr", &sums_.tr},
+                                    {"tr_train", &sums_.tr_train},
+                                    {"speed", &sums_.speed},
+                                    {"steering", &sums_.steering},
+                                    {"acceleration", &sums_.acceleration},
+                                    {"offset", &sums_.offset},
+                                    {"ttc_current", &sums_.ttc_current},
+                                    {"ttc_target", &sums_.ttc_target},
+                                    {"risk_low", &sums_.risk_low}}) {
+    v.real(name, *value);
+  }
+  for (const auto& [name, value] : {std::pair{"collisions", &sums_.collisions},
+                                    {"high_corrected", &sums_.high_corrected},
+                                    {"low_corrected", &sums_.low_corrected},
+                                    {"safety_stops", &sums_.safety_stops},
+                                    {"lane_changes", &sums_.lane_changes}}) {
+    v.integer(name, *value);
+  }
+  v.flag("in_collision", in_collision_);
+  v.integer("reference_lane", reference_lane_);
+  v.integer("lane", lane_);
+}
+
 void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInput& in) {
   if (!started_) throw std::logic_error("metrics: record_step() before begin()");
   if (!(in.period > 0) || !std::isfinite(in.period)) {
@@ -46,20 +76,23 @@ void EpisodeMetrics::record_step(const DrivingScene& scene, const StepRecordInpu
     throw std::invalid_argument(fmt::format("metrics: target lane {} outside 0..{}", in.target_lane,
                                             scene.lane_count() - 1));
   }
-  StepSample s{.step = sums_.steps,
-               .time_s = scene.time(),
-               .speed = ego.speed,
-               .acceleration = in.acceleration,
-               .steering = in.steering,
-               .centre_offset = scene.ego_centre_offset(),
-               .ttc_current = scene.ttc_to_leader(ego.lane, options_.ttc_cap),
-               .ttc_target = scene.ttc_to_leader(target, options_.ttc_cap),
-               .lane = ego.lane,
-               .target_lane = target,
-               .collision = false,
-               .scoring_reward = in.scoring_reward,
-               .training_reward = in.training_reward.value_or(in.scoring_reward),
-               .safety = in.safety};
+  StepSample s{
+      .step = sums_.steps,
+      .time_s = scene.time(),
+      .speed = ego.speed,
+      .acceleration = in.acceleration,
+      .steering = in.steering,
+      .centre_offset = scene.ego_centre_offset(),
+      .heading = driving::wrap_to_pi(
+          ego.heading - scene.lane_heading(ego.lane, scene.to_frenet(ego.lane, ego.x, ego.y).s)),
+      .ttc_current = scene.ttc_to_leader(ego.lane, options_.ttc_cap),
+      .ttc_target = scene.ttc_to_leader(target, options_.ttc_cap),
+      .lane = ego.lane,
+      .target_lane = target,
+      .collision = false,
+      .scoring_reward = in.scoring_reward,
+      .training_reward = in.training_reward.value_or(in.scoring_reward),
+      .safety = in.safety};
 
   // Sums of the per-step metrics.
   ++sums_.steps;

@@ -99,6 +99,8 @@ TrainingPosition load_payload(Runner& runner, std::uint64_t config_hash,
   load("low", [&](std::istream& in) { h.low->load_state(in); });
   if (h.safety) load("safety", [&](std::istream& in) { h.safety->load_state(in); });
   load("env", [&](std::istream& in) { h.env->load_state(in); });
+  // Taken in the middle of an episode: that episode's progress, last.
+  if (!parts.at_end()) load("episode", [&](std::istream& in) { runner.load_episode_state(in); });
   parts.finish();
   return header.at;
 }
@@ -123,6 +125,9 @@ void write_checkpoint(const Runner& runner, const TrainingPosition& at, std::uin
     append_part(payload, saved([&](std::ostream& out) { h.safety->save_state(out); }));
   }
   append_part(payload, saved([&](std::ostream& out) { h.env->save_state(out); }));
+  if (runner.in_episode()) {
+    append_part(payload, saved([&](std::ostream& out) { runner.save_episode_state(out); }));
+  }
   const std::string file = frame_checkpoint(payload);
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = checkpoint_path(dir, at.episode);

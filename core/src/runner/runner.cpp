@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "episode_progress.hpp"
 #include "mthrl/io/atomic_file.hpp"
 #include "mthrl/rl/rng.hpp"
 #include "mthrl/rl/state_io.hpp"
@@ -227,8 +228,16 @@ void Runner::set_step_sink(metrics::EpisodeMetrics::StepSink sink) {
 
 EpisodeResult Runner::run_episode(std::uint64_t seed, ActMode mode) {
   Timed whole(profiling_, profile_.total);
-  EpisodeResult result;
-  result.seed = seed;
+  begin_episode(seed, mode);
+  while (!advance()) {
+  }
+  return finish_episode();
+}
+
+void Runner::begin_episode(std::uint64_t seed, ActMode mode) {
+  episode_ = {};
+  episode_.seed = seed;
+  episode_mode_ = mode;
   stat_sums_.clear();
   stat_counts_.clear();
   Env& env = *hierarchy_.env;
@@ -241,20 +250,35 @@ EpisodeResult Runner::run_episode(std::uint64_t seed, ActMode mode) {
   }
   metrics_.begin(env.scene());
   step_ = {};
-  do {
+  segment_open_ = false;
+  in_episode_ = true;
+}
+
+bool Runner::advance() {
+  if (!in_episode_) throw std::logic_error("runner: advance() outside an episode");
+  const ActMode mode = episode_mode_;
+  if (!segment_open_) {
     // Lines 3-7: a high-level decision at s^h_t.
     if (hierarchy_.high) {
       decide(mode);
-      ++result.decisions;
+      ++episode_.decisions;
     }
-    // Lines 8-16: the low-level steps of the segment, until beta.
     segment_steps_ = 0;
     segment_reward_ = 0;
-    while (!low_step(mode)) {
-    }
-    // Lines 17-20: the high-level transition of the segment.
-    if (hierarchy_.high) finish_segment(mode);
-  } while (!step_.done());
+    segment_open_ = true;
+  }
+  // Lines 8-16: one low-level step of the segment; beta ends it.
+  if (!low_step(mode)) return false;
+  // Lines 17-20: the high-level transition of the segment.
+  if (hierarchy_.high) finish_segment(mode);
+  segment_open_ = false;
+  return step_.done();
+}
+
+EpisodeResult Runner::finish_episode() {
+  if (!in_episode_) throw std::logic_error("runner: finish_episode() outside an episode");
+  in_episode_ = false;
+  EpisodeResult result = std::move(episode_);
   result.metrics = metrics_.finish();
   for (std::size_t i = 0; i < stat_sums_.size(); ++i) {
     result.losses.emplace_back(stat_sums_[i].first,
@@ -346,9 +370,16 @@ bool Runner::low_step(ActMode mode) {
     assessment = hierarchy_.safety->assess(scene, hierarchy_.guidance ? &guidance_ : nullptr,
                                            high_correction_active_);
   }
-  const double reward = step_.reward + assessment.reward;  // R^l = R_s + R_e + R_c
+  const bool violation = scene.violation().any();
+  double reward = step_.reward + assessment.reward;  // R^l = R_s + R_e + R_c
+  // The training-only terms of the shaping section; skipped at 0, so the paper's reward is
+  // bit for bit what it was.
+  if (options_.shaping.any()) {
+    reward +=
+        shaping_reward(options_.shaping, hierarchy_.guidance ? &guidance_ : nullptr, violation);
+  }
   segment_reward_ += reward;
-  const bool beta = segment_ends({.violation = scene.violation().any(),
+  const bool beta = segment_ends({.violation = violation,
                                   .episode_over = step_.done(),
                                   .safety_termination = assessment.terminate,
                                   .steps = segment_steps_,
@@ -501,6 +532,51 @@ void Runner::load_state(std::istream& in) {
   }
   training_episodes_ = state.training_episodes;
   low_observed_ = state.low_observed;
+  in_episode_ = false;
+}
+
+void Runner::save_episode_state(std::ostream& out) const {
+  if (!in_episode_ || episode_mode_ != ActMode::kExplore) {
+    throw std::logic_error("runner: save_episode_state() outside a training episode");
+  }
+  const EpisodeProgress progress{.seed = episode_.seed,
+                                 .decisions = episode_.decisions,
+                                 .step = step_,
+                                 .z = z_,
+                                 .high_state = high_state_,
+                                 .segment_open = segment_open_,
+                                 .segment_steps = segment_steps_,
+                                 .segment_reward = segment_reward_,
+                                 .guidance = guidance_,
+                                 .high_executed = high_executed_,
+                                 .high_correction_active = high_correction_active_,
+                                 .stat_sums = stat_sums_,
+                                 .stat_counts = stat_counts_};
+  metrics::EpisodeMetrics metrics = metrics_;
+  write_episode_progress(progress, metrics, out);
+}
+
+void Runner::load_episode_state(std::istream& in) {
+  EpisodeProgress progress;
+  progress.z.assign(z_.size(), 0.0f);
+  progress.high_state.assign(high_state_.size(), 0.0f);
+  read_episode_progress(in, progress, metrics_);
+  episode_ = {};
+  episode_.seed = progress.seed;
+  episode_.decisions = progress.decisions;
+  episode_mode_ = ActMode::kExplore;
+  step_ = progress.step;
+  z_ = std::move(progress.z);
+  high_state_ = std::move(progress.high_state);
+  segment_open_ = progress.segment_open;
+  segment_steps_ = progress.segment_steps;
+  segment_reward_ = progress.segment_reward;
+  guidance_ = std::move(progress.guidance);
+  high_executed_ = std::move(progress.high_executed);
+  high_correction_active_ = progress.high_correction_active;
+  stat_sums_ = std::move(progress.stat_sums);
+  stat_counts_ = std::move(progress.stat_counts);
+  in_episode_ = true;
 }
 
 namespace {

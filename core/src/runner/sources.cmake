@@ -3,6 +3,7 @@ list(APPEND MTHRL_RUNNER_SOURCES
      src/runner/checkpoint.cpp
      src/runner/checkpoint_file.cpp
      src/runner/crash_point.cpp
+     src/runner/episode_progress.cpp
      src/runner/high_action_map.cpp
      src/runner/hierarchy.cpp
      src/runner/progress_log.cpp
@@ -10,4 +11,5 @@ list(APPEND MTHRL_RUNNER_SOURCES
      src/runner/runner_options.cpp
      src/runner/scene_snapshot.cpp
      src/runner/segment.cpp
+     src/runner/shaping.cpp
      src/runner/training.cpp)

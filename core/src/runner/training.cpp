@@ -30,8 +30,8 @@ std::vector<EpisodeResult> evaluate(Runner& runner, std::span<const std::uint64_
   return results;
 }
 
-TrainingEnd train(Runner& runner, const std::filesystem::path& run_dir,
-                  const TrainingCallbacks& callbacks, const TrainingOptions& options) {
+TrainingOutcome train(Runner& runner, const std::filesystem::path& run_dir,
+                      const TrainingCallbacks& callbacks, const TrainingOptions& options) {
   const RunnerOptions& o = runner.options();
   std::filesystem::create_directories(run_dir);
   const std::filesystem::path checkpoints = run_dir / "checkpoints";
@@ -57,9 +57,58 @@ TrainingEnd train(Runner& runner, const std::filesystem::path& run_dir,
     return wall_before +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  const auto stopping = [&] { return callbacks.stop_requested && callbacks.stop_requested(); };
+  // A checkpoint after `done` episodes, or in the middle of the next when the runner is in one.
+  const auto checkpoint = [&](std::int64_t done) {
+    at.episode = at.progress_rows = done;
+    at.wall_s = wall();
+    // The rows the checkpoint covers reach the disk first.
+    progress.sync();
+    validation.sync();
+    write_checkpoint(runner, at, options.config_hash, checkpoints);
+    runner.save_model(run_dir / "model");
+  };
+  // The validation after `done` episodes; false when a stop cut it short (nothing logged: a
+  // resume runs it again, and greedy episodes change nothing that training reads).
+  const auto validate = [&](std::int64_t done) {
+    std::vector<metrics::EpisodeSummary> summaries;
+    for (const std::uint64_t seed : validation_seeds) {
+      if (stopping()) return false;
+      summaries.push_back(runner.run_episode(seed, ActMode::kGreedy).metrics);
+    }
+    const metrics::SummaryStats stats = metrics::summarize(summaries);
+    validation.add(
+        fmt::format("{},{},{:.3f},{}", done, summaries.size(), wall(), mean_values(stats)), {});
+    ++at.eval_rows;
+    if (callbacks.on_validation) callbacks.on_validation(done, stats);
+    return true;
+  };
+  const auto validation_due = [&](std::int64_t done) {
+    return o.eval_every > 0 && done > 0 && done % o.eval_every == 0 &&
+           at.eval_rows < done / o.eval_every;
+  };
+
+  if (runner.in_episode() && callbacks.notice) {
+    callbacks.notice(fmt::format("resumed in the middle of training episode {}, after its step {}",
+                                 at.episode + 1, runner.episode_steps()));
+  }
+  // Resumed after a stop that cut the last validation short: that validation first.
+  if (!runner.in_episode() && validation_due(at.episode) && !validate(at.episode)) {
+    checkpoint(at.episode);
+    return {TrainingEnd::kStopped, at.episode};
+  }
+  std::int64_t steps_run = 0;  // low-level steps this process ran (for the sigterm-step hook)
   for (std::int64_t episode = at.episode; episode < o.episodes; ++episode) {
     const std::uint64_t seed = Runner::training_seed(o.seed, episode);
-    const EpisodeResult r = runner.run_episode(seed, ActMode::kExplore);
+    if (!runner.in_episode()) runner.begin_episode(seed, ActMode::kExplore);
+    while (!runner.advance()) {
+      if (crash_requested(fmt::format("sigterm-step:{}", ++steps_run))) std::raise(SIGTERM);
+      if (stopping()) {
+        checkpoint(episode);  // with the episode's progress so far
+        return {TrainingEnd::kStopped, episode};
+      }
+    }
+    const EpisodeResult r = runner.finish_episode();
     at.total_steps += r.metrics.steps;
     const double wall_s = wall();
     progress.add(fmt::format("{},{},{},{:.3f},{},{}", episode + 1, seed, at.total_steps, wall_s,
@@ -70,31 +119,13 @@ TrainingEnd train(Runner& runner, const std::filesystem::path& run_dir,
     if (crash_requested(fmt::format("sigterm:{}", done))) std::raise(SIGTERM);
     if (callbacks.on_episode) callbacks.on_episode({done, o.episodes, at.total_steps, wall_s, &r});
 
-    if (o.eval_every > 0 && done % o.eval_every == 0) {
-      std::vector<metrics::EpisodeSummary> summaries;
-      for (const EpisodeResult& v : evaluate(runner, validation_seeds)) {
-        summaries.push_back(v.metrics);
-      }
-      const metrics::SummaryStats stats = metrics::summarize(summaries);
-      validation.add(
-          fmt::format("{},{},{:.3f},{}", done, summaries.size(), wall(), mean_values(stats)), {});
-      ++at.eval_rows;
-      if (callbacks.on_validation) callbacks.on_validation(done, stats);
-    }
-    const bool stop = callbacks.stop_requested && callbacks.stop_requested();
-    if (stop || (o.checkpoint_every > 0 && done % o.checkpoint_every == 0)) {
-      at.episode = at.progress_rows = done;
-      at.wall_s = wall();
-      // The rows the checkpoint covers reach the disk first.
-      progress.sync();
-      validation.sync();
-      write_checkpoint(runner, at, options.config_hash, checkpoints);
-      runner.save_model(run_dir / "model");
-    }
-    if (stop) return TrainingEnd::kStopped;
+    const bool validated = !validation_due(done) || validate(done);
+    const bool stop = !validated || stopping();
+    if (stop || (o.checkpoint_every > 0 && done % o.checkpoint_every == 0)) checkpoint(done);
+    if (stop) return {TrainingEnd::kStopped, done};
   }
   runner.save_model(run_dir / "model");
-  return TrainingEnd::kFinished;
+  return {TrainingEnd::kFinished, o.episodes};
 }
 
 }  // namespace mthrl::runner

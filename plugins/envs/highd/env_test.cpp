@@ -6,12 +6,14 @@
 
 #include <cmath>
 #include <set>
+#include <sstream>
 
 #include "highd/recording_builder.hpp"
 #include "highd_environment.hpp"
 #include "mthrl/config/error.hpp"
 #include "mthrl/config/schema.hpp"
 #include "mthrl/highd/io.hpp"
+#include "mthrl/nn/archive.hpp"
 #include "support/read_keys.hpp"
 #include "support/test_paths.hpp"
 
@@ -155,6 +157,64 @@ TEST(HighdEnv, ReactiveFollowersBrakeForTheEgo) {
       EXPECT_LT(r.reward, -9);  // the violation term
     }
   }
+}
+
+// What one step shows of the env: the observation, the reward, and every vehicle.
+std::vector<double> snapshot(const HighdEnvironment& env, const mthrl::StepResult& r) {
+  std::vector<double> out(env.spec().observation_size);
+  env.observe(out);
+  out.push_back(r.reward);
+  out.push_back(r.terminated ? 1 : 0);
+  for (const mthrl::VehicleState& v : env.scene().vehicles()) {
+    out.insert(out.end(), {v.x, v.y, v.speed, v.heading, v.acceleration, double(v.lane)});
+  }
+  return out;
+}
+
+// Braking hard makes the follower react (the traffic's simulated part): the state saved then
+// continues, in an env built from the same config, exactly as the original does.
+TEST(HighdEnv, ASavedStateContinuesExactlyInAFreshEnv) {
+  HighdConfig c = sample_config(write_sample());
+  c.reactive = true;
+  HighdEnvironment env(c);
+  env.reset(0);
+  const std::vector<double> brake = {0.01, -3.0};
+  for (int i = 0; i < 15; ++i) env.step(brake);
+  std::stringstream state;
+  env.save_state(state);
+  HighdEnvironment resumed(c);
+  resumed.load_state(state);
+  int steps = 0;
+  for (mthrl::StepResult a, b; steps < 40 && !a.done(); ++steps) {
+    const std::vector<double> action = {0.002 * steps, steps < 20 ? -3.0 : 1.0};
+    a = env.step(action);
+    b = resumed.step(action);
+    ASSERT_EQ(snapshot(env, a), snapshot(resumed, b)) << "step " << steps;
+  }
+  EXPECT_GT(steps, 20);
+}
+
+TEST(HighdEnv, ABadStateIsReportedAndChangesNothing) {
+  const std::filesystem::path dir = write_sample();
+  HighdEnvironment env(sample_config(dir));
+  env.reset(0);
+  env.step(std::vector<double>{0, 1});
+  std::stringstream state;
+  env.save_state(state);
+  std::string bytes = state.str();
+  bytes[bytes.size() / 2] ^= 0x20;
+  std::stringstream corrupt(bytes);
+  HighdEnvironment other(sample_config(dir));
+  other.reset(0);
+  const double x = other.scene().ego().x;
+  EXPECT_THROW(other.load_state(corrupt), mthrl::nn::ArchiveError);
+  EXPECT_EQ(other.scene().ego().x, x);
+  // A state of an episode whose recording is not in this env's directory.
+  HighdConfig elsewhere = sample_config(mthrl::testing::scratch_dir("empty"));
+  elsewhere.recording = 0;
+  HighdEnvironment empty(elsewhere);
+  std::stringstream good(state.str());
+  EXPECT_THROW(empty.load_state(good), mthrl::nn::ArchiveError);
 }
 
 TEST(HighdScene, RectanglesOverlapOnTheirOwnAxes) {

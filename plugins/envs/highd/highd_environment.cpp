@@ -5,9 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "highd_state.hpp"
 #include "mthrl/driving/math.hpp"
 #include "mthrl/driving/paper_observation.hpp"
 #include "mthrl/driving/paper_reward.hpp"
+#include "mthrl/nn/archive.hpp"
 
 namespace highd {
 
@@ -36,7 +38,7 @@ void HighdEnvironment::reset(std::uint64_t seed) {
   refresh();
 }
 
-void HighdEnvironment::refresh() {
+mthrl::VehicleState HighdEnvironment::ego_vehicle() const {
   mthrl::VehicleState ego = ego_shape_;
   ego.x = ego_.x, ego.y = ego_.y, ego.heading = ego_.heading, ego.speed = ego_.speed;
   ego.crashed = false;  // the scene latches collisions
@@ -45,8 +47,65 @@ void HighdEnvironment::refresh() {
     ego.lateral_acceleration =
         ego_.speed * mthrl::driving::bicycle_yaw_rate(bicycle_, ego_.speed, last_command_.steering);
   }
+  return ego;
+}
+
+void HighdEnvironment::refresh() {
+  const mthrl::VehicleState ego = ego_vehicle();
   traffic_->advance(time_, ego, others_);
   scene_.update(ego, others_, time_);
+}
+
+void HighdEnvironment::save_state(std::ostream& out) const {
+  HighdState state;
+  if (traffic_) {
+    state = {.has_episode = true,
+             .episode = episode_,
+             .ego = ego_,
+             .last_command = last_command_,
+             .steps = steps_,
+             .time = time_,
+             .traffic_time = traffic_->time(),
+             .tracks = traffic_->dynamic_state(),
+             .others = others_};
+  }
+  write_highd_state(state, out);
+}
+
+void HighdEnvironment::load_state(std::istream& in) {
+  const HighdState state = read_highd_state(in);
+  if (!state.has_episode) {
+    traffic_.reset();
+    return;
+  }
+  // Everything that can fail, before anything changes: the recording, the track, the traffic.
+  std::shared_ptr<const LoadedRecording> loaded;
+  try {
+    if (!index_) index_.emplace(config_);
+    loaded = index_->load(state.episode.recording);
+    const int tracks = static_cast<int>(loaded->recording.tracks.size());
+    if (state.episode.track < 1 || state.episode.track > tracks) {
+      throw std::invalid_argument("track " + std::to_string(state.episode.track) +
+                                  " is not in recording " +
+                                  std::to_string(state.episode.recording));
+    }
+    ReplayTraffic(loaded, state.episode.track, config_).restore(state.traffic_time, state.tracks);
+  } catch (const std::exception& e) {
+    throw mthrl::nn::ArchiveError("highd env state", e.what());
+  }
+  episode_ = state.episode;
+  traffic_.reset();
+  traffic_.emplace(loaded, episode_.track, config_);
+  traffic_->restore(state.traffic_time, state.tracks);
+  const double limit = traffic_->recording().meta.speed_limit;
+  scene_.reset(&traffic_->frame(), limit > 0 ? limit : config_.speed_limit);
+  ego_shape_ = traffic_->ego_start();
+  ego_ = state.ego;
+  last_command_ = state.last_command;
+  steps_ = state.steps;
+  time_ = state.time;
+  others_ = state.others;
+  scene_.update(ego_vehicle(), others_, time_);
 }
 
 mthrl::StepResult HighdEnvironment::step(std::span<const double> action) {

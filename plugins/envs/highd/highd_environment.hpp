@@ -35,12 +35,17 @@ class HighdEnvironment final : public mthrl::Env {
   void observe(std::span<double> out) const override;
   void observe_normalised(std::span<float> out) const override;
   const mthrl::DrivingScene& scene() const override { return scene_; }
+  // The episode in progress (highd_state.hpp); load_state reloads its recording from `path`.
+  void save_state(std::ostream& out) const override;
+  void load_state(std::istream& in) override;
 
   // The episode's ego (recording and track ids) and its traffic.
   const EgoChoice& episode() const { return episode_; }
   const ReplayTraffic& traffic() const { return *traffic_; }
 
  private:
+  // The ego as the scene holds it, from its bicycle state and last command.
+  mthrl::VehicleState ego_vehicle() const;
   void refresh();
 
   HighdConfig config_;

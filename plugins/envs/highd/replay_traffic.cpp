@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "mthrl/driving/idm.hpp"
 
@@ -118,6 +120,29 @@ void ReplayTraffic::advance(double t, const VehicleState& ego, std::vector<Vehic
       it->simulated.lateral_acceleration = 0;
       it->target_speed = v.speed;
     }
+  }
+}
+
+std::vector<ReplayTraffic::TrackState> ReplayTraffic::dynamic_state() const {
+  std::vector<TrackState> out;
+  out.reserve(tracks_.size());
+  for (const Track& t : tracks_) {
+    out.push_back(
+        {.reactive = t.reactive, .simulated = t.simulated, .target_speed = t.target_speed});
+  }
+  return out;
+}
+
+void ReplayTraffic::restore(double time, const std::vector<TrackState>& tracks) {
+  if (tracks.size() != tracks_.size()) {
+    throw std::invalid_argument("highd: the saved traffic has " + std::to_string(tracks.size()) +
+                                " tracks, this episode's replay " + std::to_string(tracks_.size()));
+  }
+  time_ = time;
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    tracks_[i].reactive = tracks[i].reactive;
+    tracks_[i].simulated = tracks[i].simulated;
+    tracks_[i].target_speed = tracks[i].target_speed;
   }
 }
 

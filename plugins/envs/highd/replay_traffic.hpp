@@ -34,6 +34,19 @@ class ReplayTraffic {
   // one episode.
   void advance(double t, const mthrl::VehicleState& ego, std::vector<mthrl::VehicleState>& out);
 
+  // What advance() changes, for Env::save_state: the time, and per replayed track (in a fixed
+  // order) whether it reacts and its simulated state and desired speed. restore() puts back what
+  // dynamic_state() gave, on a replay of the same episode; std::invalid_argument for another
+  // track count.
+  struct TrackState {
+    bool reactive = false;
+    mthrl::VehicleState simulated;
+    double target_speed = 0;
+  };
+  double time() const { return time_; }
+  std::vector<TrackState> dynamic_state() const;
+  void restore(double time, const std::vector<TrackState>& tracks);
+
   // A row's state in the normalised frame (lane left at -1).
   static mthrl::VehicleState state_of(const mthrl::highd::TrackRow& row,
                                       const mthrl::highd::DirectionFrame& frame);

@@ -20,16 +20,13 @@ bool flag(const CsvTable& t, std::size_t row, std::size_t column) {
   return value == 1;
 }
 
-}  // namespace
-
-std::vector<Vehicle> read_init_csv(const std::string& path, const Road& road) {
-  const CsvTable t = CsvTable::read(path);
+std::vector<Vehicle> vehicles_of(const CsvTable& t, const std::string& origin, const Road& road) {
   const std::size_t c_class = t.column("class"), c_x = t.column("x"), c_y = t.column("y");
   const std::size_t c_heading = t.column("heading"), c_speed = t.column("speed");
   const std::size_t c_target = t.column("target_speed"), c_delta = t.column("DELTA");
   const std::size_t c_timer = t.column("timer"), c_lane = t.column("lane_id");
   const std::size_t c_check = t.column("check_collisions");
-  if (t.rows() == 0) throw std::runtime_error(path + ": no vehicles");
+  if (t.rows() == 0) throw std::runtime_error(origin + ": no vehicles");
 
   std::vector<Vehicle> vehicles;
   for (std::size_t row = 0; row < t.rows(); ++row) {
@@ -60,6 +57,17 @@ std::vector<Vehicle> read_init_csv(const std::string& path, const Road& road) {
     vehicles.push_back(v);
   }
   return vehicles;
+}
+
+}  // namespace
+
+std::vector<Vehicle> read_init_csv(const std::string& path, const Road& road) {
+  return vehicles_of(CsvTable::read(path), path, road);
+}
+
+std::vector<Vehicle> parse_init_csv(const std::string& text, const std::string& origin,
+                                    const Road& road) {
+  return vehicles_of(CsvTable::parse(text, origin), origin, road);
 }
 
 }  // namespace highway

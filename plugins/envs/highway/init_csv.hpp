@@ -15,5 +15,8 @@
 namespace highway {
 
 std::vector<Vehicle> read_init_csv(const std::string& path, const Road& road);
+// The same from the file's text; `origin` names it in errors (the fuzz target's entry).
+std::vector<Vehicle> parse_init_csv(const std::string& text, const std::string& origin,
+                                    const Road& road);
 
 }  // namespace highway

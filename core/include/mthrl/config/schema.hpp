@@ -12,6 +12,7 @@
 // for unknown names, a did-you-mean.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,10 +34,12 @@ struct SectionConfig {
 };
 
 // A validated experiment: one entry per plugin section present, in the order env, guidance,
-// high, low, safety; and the runner section, every key filled in (runner_options.hpp).
+// high, low, safety; the runner section, every key filled in (runner_options.hpp); and the
+// shaping section where the config has one (runner/shaping.hpp), its keys filled in.
 struct MTHRL_API ExperimentConfig {
   std::vector<SectionConfig> sections;
   Settings runner{"runner"};
+  std::optional<Settings> shaping;
   const SectionConfig* find(const std::string& section) const;
 };
 

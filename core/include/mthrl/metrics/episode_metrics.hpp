@@ -51,6 +51,10 @@
 #include "mthrl/metrics/episode_summary.hpp"
 #include "mthrl/scene.hpp"
 
+namespace mthrl::rl {
+class StateVisitor;
+}  // namespace mthrl::rl
+
 namespace mthrl::metrics {
 
 // What the safety module did at one step (all zero without a `safety:` section).
@@ -85,6 +89,7 @@ struct StepSample {
   double acceleration = 0;   // executed, signed [m/s^2]
   double steering = 0;       // executed, signed [rad]
   double centre_offset = 0;  // signed ego_centre_offset() [m]; CDD is its absolute value
+  double heading = 0;        // the ego's heading relative to its lane's direction, in [-pi, pi)
   double ttc_current = 0;    // TTC to the leader in the current lane, capped [s]
   double ttc_target = 0;     // TTC to the leader in the target lane, capped [s]
   int lane = 0;              // ego lane after the step
@@ -122,6 +127,10 @@ class MTHRL_API EpisodeMetrics {
   std::span<const StepSample> samples() const { return samples_; }
   std::int64_t steps() const { return sums_.steps; }
   const EpisodeMetricsOptions& options() const { return options_; }
+
+  // The episode's accumulators so far (not the samples: a checkpoint mid-episode is taken in
+  // training, which keeps none), for a resume in the middle of an episode (mthrl/rl/state_io.hpp).
+  void visit_state(rl::StateVisitor& v);
 
  private:
   EpisodeMetricsOptions options_;

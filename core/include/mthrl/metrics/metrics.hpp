@@ -8,4 +8,5 @@
 #include "mthrl/metrics/episode_summary.hpp"
 #include "mthrl/metrics/result_table.hpp"
 #include "mthrl/metrics/statistics.hpp"
+#include "mthrl/metrics/step_distributions.hpp"
 #include "mthrl/metrics/step_log.hpp"

@@ -1,7 +1,8 @@
 #pragma once
 // Checkpoints of a training run, from which `mthrl train --resume` continues bit-identically:
-// everything that carries over from one training episode to the next, in one file per
-// checkpoint, RUN_DIR/checkpoints/ckpt-<episode>.state.
+// everything that carries over from one training episode to the next, and, for one taken in the
+// middle of an episode (a stop on a signal), that episode's progress too; one file per
+// checkpoint, RUN_DIR/checkpoints/ckpt-<episodes done>.state.
 //
 //   write_checkpoint(runner, {.episode = 200, ...}, config_hash, run_dir / "checkpoints");
 //   ...  // killed
@@ -18,6 +19,7 @@
 //     low      the low level's save_state
 //     safety   the safety module's save_state (if there is one)
 //     env      the env's save_state
+//     episode  only in the middle of an episode: Runner::save_episode_state
 //   u64 FNV-1a of the payload
 //
 // A file is written atomically (temporary, fsync, rename), so a crash leaves the previous

@@ -112,6 +112,18 @@ class MTHRL_API Runner {
   // that diverged) stops the episode with DivergenceError.
   EpisodeResult run_episode(std::uint64_t seed, ActMode mode);
 
+  // The same episode in steps, for a training loop that can stop between two of them:
+  // begin_episode(), advance() until it returns true, then finish_episode() (run_episode() is
+  // exactly these). advance() runs one low-level step, and the high-level decision before it when
+  // one is due; it returns true when the episode is over. std::logic_error when called out of
+  // that order.
+  void begin_episode(std::uint64_t seed, ActMode mode);
+  bool advance();
+  EpisodeResult finish_episode();
+  // Between begin_episode() and finish_episode(); and the low-level steps of that episode so far.
+  bool in_episode() const { return in_episode_; }
+  std::int64_t episode_steps() const { return metrics_.steps(); }
+
   // Times the parts of every later episode (a few clock reads per step) into profile().
   void set_profiling(bool on);
   const RunnerProfile& profile() const { return profile_; }
@@ -134,6 +146,13 @@ class MTHRL_API Runner {
   // throws nn::ArchiveError naming "runner state" and the problem.
   void save_state(std::ostream& out) const;
   void load_state(std::istream& in);
+  // A training episode in progress (in_episode()), for a checkpoint between two of its steps:
+  // everything advance() and finish_episode() read that is not in the env's, the policies' or
+  // the safety module's state (runner/episode_progress.hpp). load_episode_state() resumes it
+  // (after load_state(), which ends any episode in progress); all or nothing, nn::ArchiveError
+  // naming "episode state".
+  void save_episode_state(std::ostream& out) const;
+  void load_episode_state(std::istream& in);
 
   const RunnerOptions& options() const { return options_; }
   const Hierarchy& hierarchy() const { return hierarchy_; }
@@ -179,6 +198,10 @@ class MTHRL_API Runner {
   RunnerProfile profile_;
 
   // The episode in progress.
+  bool in_episode_ = false;
+  ActMode episode_mode_ = ActMode::kGreedy;
+  EpisodeResult episode_;      // its seed and decisions so far
+  bool segment_open_ = false;  // decided, and the segment has not ended yet
   StepResult step_{};
   std::vector<float> z_, next_z_, high_state_;  // z = (s, G_u); s^h at the decision
   HighActionSpace space_;

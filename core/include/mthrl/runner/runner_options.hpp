@@ -21,6 +21,7 @@
 #include "mthrl/config/key_spec.hpp"
 #include "mthrl/config/settings.hpp"
 #include "mthrl/export.hpp"
+#include "mthrl/runner/shaping.hpp"
 
 namespace mthrl::runner {
 
@@ -45,6 +46,9 @@ struct RunnerOptions {
   double r_vio = -10.0;
   HighDiscount high_discount = HighDiscount::kPerDecision;
   LowBootstrap low_bootstrap = LowBootstrap::kHighTargetGuidance;
+  // The training-only reward terms of the optional shaping: section (shaping.hpp); not runner
+  // keys, and all 0 (the paper's reward) unless that section sets them.
+  Shaping shaping{};
 };
 
 // The declared keys of the runner section (one table binds each to its field; the defaults are

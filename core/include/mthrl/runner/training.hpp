@@ -42,7 +42,10 @@ struct TrainingCallbacks {
   std::function<void(const TrainingProgress&)> on_episode;
   // After each validation, with the episodes done and the validation's statistics.
   std::function<void(std::int64_t episode, const metrics::SummaryStats&)> on_validation;
-  // Asked after each training episode (and its validation): true writes a checkpoint and stops.
+  // Asked after each low-level training step, between two validation episodes and after each
+  // training episode: true writes a checkpoint and stops (in the middle of an episode, the
+  // checkpoint holds the episode's progress, and a resume goes on with its next step; a
+  // validation cut short runs again on resume).
   std::function<bool()> stop_requested;
   // One line for the user: a checkpoint that did not load and the one tried instead.
   std::function<void(const std::string&)> notice;
@@ -58,15 +61,20 @@ struct TrainingOptions {
 };
 
 enum class TrainingEnd { kFinished, kStopped };
+struct TrainingOutcome {
+  TrainingEnd end = TrainingEnd::kFinished;
+  std::int64_t episodes_done = 0;  // whole training episodes, across resumes
+};
 
 // Trains up to runner.options().episodes episodes, writing into `run_dir` (created if needed).
-// kStopped: stop_requested said so, and the checkpoint of the last episode is written.
+// kStopped: stop_requested said so, and the checkpoint is written (runner.in_episode() tells
+// whether it is one in the middle of an episode).
 // Throws DivergenceError when a learner diverges (no checkpoint of the diverged state is
 // written), std::runtime_error naming the file when a resume finds no usable checkpoint or logs
 // that do not fit it.
-MTHRL_API TrainingEnd train(Runner& runner, const std::filesystem::path& run_dir,
-                            const TrainingCallbacks& callbacks = {},
-                            const TrainingOptions& options = {});
+MTHRL_API TrainingOutcome train(Runner& runner, const std::filesystem::path& run_dir,
+                                const TrainingCallbacks& callbacks = {},
+                                const TrainingOptions& options = {});
 
 // Greedy episodes on `seeds`, in order: the metrics of each.
 MTHRL_API std::vector<EpisodeResult> evaluate(Runner& runner, std::span<const std::uint64_t> seeds);

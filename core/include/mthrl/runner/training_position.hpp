@@ -5,7 +5,8 @@
 
 namespace mthrl::runner {
 
-// Where a training run stands at the end of an episode, and what of its logs that covers.
+// Where a training run stands, and what of its logs that covers: at the end of an episode, or in
+// the middle of the next one (the runner then holds it: Runner::in_episode()).
 struct TrainingPosition {
   std::int64_t episode = 0;  // training episodes done
   std::int64_t total_steps = 0;

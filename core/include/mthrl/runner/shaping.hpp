@@ -1,0 +1,49 @@
+#pragma once
+// The `shaping:` section of an experiment config: training-only reward terms that the paper does
+// not have, for measuring the smallest change to its reward (docs/results.md). They are added to
+// R^l (Eq. 20) where a method trains, like the K terms of R_s, and never to the scoring reward,
+// so TR stays the paper's score (TR_train shows the difference). The section is optional: a
+// config without it trains on the paper's reward, and its resolved config (and so a sweep run's
+// identity) has no shaping section at all.
+//
+//   shaping:
+//     guidance_tracking: 0.2   # minus this per metre of lateral distance to the guidance path
+//     violation: -40           # added at a violation, on top of the env's f_v weight (-10)
+#include "mthrl/config/key_spec.hpp"
+#include "mthrl/config/settings.hpp"
+#include "mthrl/export.hpp"
+#include "mthrl/guidance.hpp"
+
+namespace mthrl::runner {
+
+struct Shaping {
+  // Weight of -|lateral distance to the guidance path| [1/m] per low-level step: the term that
+  // pays a low level for following the motion guidance it is given (R^l has none).
+  double guidance_tracking = 0;
+  // Added to R^l at a step with a violation (f_v = 1: a collision or leaving the road), on top of
+  // the env's own weight of f_v: a learner with a short horizon finds braking dearer than a
+  // collision at -10 (docs/results.md). r_h of such a segment stays runner.r_vio.
+  double violation = 0;
+
+  bool any() const { return guidance_tracking != 0 || violation != 0; }
+};
+
+// The declared keys of the shaping section.
+MTHRL_API std::vector<KeySpec> shaping_keys();
+
+// The terms from a validated shaping section.
+MTHRL_API Shaping read_shaping(const Settings& settings);
+
+// How far the ego is from its guidance's path, sideways [m]: the lateral coordinate of the first
+// path point ahead (an updated guidance holds no passed point, guidance.hpp), or of the target
+// when no point is left. The points' frame is the ego's, so this is the ego's offset from the path
+// a few metres ahead.
+MTHRL_API double lateral_tracking_error(const MotionGuidance& guidance);
+
+// The shaping terms of one low-level step: -guidance_tracking x lateral_tracking_error(*guidance)
+// where there is a guidance (null: a method without one), plus `violation` where the step
+// violated.
+MTHRL_API double shaping_reward(const Shaping& shaping, const MotionGuidance* guidance,
+                                bool violation);
+
+}  // namespace mthrl::runner
