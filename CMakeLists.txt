@@ -11,6 +11,7 @@ option(MTHRL_NATIVE "Compile for the build machine (-march=native); off for port
 option(MTHRL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(MTHRL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(MTHRL_WITH_LIBTORCH "Build the opt-in libtorch comparison benchmark" OFF)
+option(MTHRL_PYTHON "Build the Python module mthrl_highway (pybind11; docs/python.md)" OFF)
 option(MTHRL_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; tools/run-fuzz.sh)" OFF)
 option(MTHRL_PORTABLE_NUMERICS
        "The same numbers on every x86-64 machine: no -march=native, no floating-point contraction \
@@ -45,6 +46,12 @@ if(MTHRL_BUILD_TESTS OR MTHRL_BUILD_BENCH)
   add_subdirectory(testing)  # test doubles for tests and benchmarks, not part of the SDK
 endif()
 add_subdirectory(plugins)
+if(MTHRL_PYTHON)
+  if(NOT TARGET highway_sim)
+    message(FATAL_ERROR "MTHRL_PYTHON=ON needs the highway env (envs/highway in MTHRL_ONLY_PLUGINS)")
+  endif()
+  add_subdirectory(python)
+endif()
 if(MTHRL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

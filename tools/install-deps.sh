@@ -12,6 +12,7 @@ packages=(
   chromium  # the headless test of `mthrl view`'s replay page
   gnuplot-nox  # `mthrl plot`
   clang libclang-rt-14-dev  # the opt-in fuzz targets (MTHRL_FUZZ, tools/run-fuzz.sh): libFuzzer
+  pybind11-dev python3-dev python3-numpy  # the Python module (MTHRL_PYTHON, docs/python.md)
 )
 
 missing=()

@@ -41,10 +41,22 @@ HighwayEnvironment::HighwayEnvironment(const HighwayConfig& config)
 
 void HighwayEnvironment::reset(std::uint64_t seed) {
   random_ = mthrl::rl::Rng(seed);
-  sim_.reset(
-      config_.scenario == Scenario::kPaper
-          ? spawn_paper(sim_.road(), config_.paper_traffic, config_.ego, random_)
-          : spawn_highway_env(sim_.road(), config_.highway_env_traffic, config_.ego, random_));
+  start(config_.scenario == Scenario::kPaper
+            ? spawn_paper(sim_.road(), config_.paper_traffic, config_.ego, random_)
+            : spawn_highway_env(sim_.road(), config_.highway_env_traffic, config_.ego, random_));
+}
+
+void HighwayEnvironment::reset_to(std::vector<Vehicle> vehicles) {
+  if (vehicles.empty()) throw std::invalid_argument("highway: reset_to needs at least the ego");
+  Vehicle& ego = vehicles.front();
+  ego.has_target_speed = config_.ego.has_target_speed;
+  ego.target_speed = config_.ego.target_speed;
+  ego.clip_persists = config_.ego.clip_persists;
+  start(std::move(vehicles));
+}
+
+void HighwayEnvironment::start(std::vector<Vehicle> vehicles) {
+  sim_.reset(std::move(vehicles));
   clock_.reset();
   last_command_ = {};
   steps_ = 0;

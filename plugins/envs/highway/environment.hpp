@@ -5,6 +5,7 @@
 // first frame of the step, then held (highway-env's ContinuousAction semantics in physical units).
 
 #include <cstdint>
+#include <vector>
 
 #include "env_config.hpp"
 #include "highway_scene.hpp"
@@ -22,6 +23,10 @@ class HighwayEnvironment final : public mthrl::Env {
 
   const mthrl::EnvSpec& spec() const override { return spec_; }
   void reset(std::uint64_t seed) override;
+  // Starts an episode from given vehicles instead of spawning (row 0 = the ego, in highway-env's
+  // list order, e.g. read_init_csv() of a highway-env *_init.csv); the ego gets this config's
+  // EgoModel. The Python module replays the reference fixtures through it.
+  void reset_to(std::vector<Vehicle> vehicles);
   mthrl::StepResult step(std::span<const double> action) override;
   void observe(std::span<double> out) const override;
   void observe_normalised(std::span<float> out) const override;
@@ -34,6 +39,8 @@ class HighwayEnvironment final : public mthrl::Env {
   const HighwayConfig& config() const { return config_; }
 
  private:
+  // The common part of reset() and reset_to(): a new episode from these vehicles.
+  void start(std::vector<Vehicle> vehicles);
   double reward(const mthrl::driving::BicycleCommand& command) const;
 
   HighwayConfig config_;

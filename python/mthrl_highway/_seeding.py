@@ -1,0 +1,20 @@
+"""Episode seeds: reset(seed=s) plays episode s; reset() then continues deterministically from s
+(or from OS entropy when no seed was ever given), as Gymnasium's seeding does."""
+
+import random
+
+
+class EpisodeSeeds:
+    def __init__(self):
+        self._stream = None
+
+    def next(self, seed):
+        """The seed of the episode reset(seed=seed) starts."""
+        if seed is not None:
+            if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**64:
+                raise ValueError(f"seed must be an int in [0, 2**64), got {seed!r}")
+            self._stream = random.Random(seed)
+            return seed
+        if self._stream is None:
+            self._stream = random.Random()  # OS entropy
+        return self._stream.getrandbits(63)
