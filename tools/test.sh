@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite on a fresh Debian 12 machine, as CI runs it (.ci/run): the dependencies,
-# then every suite in the release build (warnings as errors), the determinism hash in a portable
+# then every suite in the release build (warnings as errors; with the Python module mthrl_highway
+# and its unittest suite, python/tests), the determinism hash in a portable
 # build, the unit tests under ASan + UBSan, and each libFuzzer target for FUZZ_SECONDS (default
 # 30) over its corpus. Stops at the first part that fails; prints each part's wall time.
 set -euo pipefail

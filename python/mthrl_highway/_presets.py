@@ -19,14 +19,14 @@ HIGHWAY_FAST_V0 = {
     "highway_env": {"vehicles_count": 20, "others_check_collisions": False},
 }
 
-# highway-v0: 4 lanes, 50 vehicles, 15 Hz, 40 s, collisions among all vehicles
-# (configs/envs/highway_v0.yaml).
+# highway-v0: 4 lanes, 50 vehicles, 15 Hz, 40 s, collisions among all vehicles, HighwayEnv's
+# ego_spacing of 2 (configs/envs/highway_v0.yaml).
 HIGHWAY_V0 = {
     **HIGHWAY_FAST_V0,
     "lanes": 4,
     "simulation_frequency": 15,
     "duration": 40,
-    "highway_env": {"vehicles_count": 50, "others_check_collisions": True},
+    "highway_env": {"vehicles_count": 50, "ego_spacing": 2, "others_check_collisions": True},
 }
 
 # The paper's scenario (configs/envs/highway_paper.yaml): every key at the plugin's default.
