@@ -12,10 +12,13 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 REQUIRED CONFIG)
 
 set(package_dir ${PROJECT_BINARY_DIR}/python/mthrl_highway)
+set(highway ${PROJECT_SOURCE_DIR}/plugins/envs/highway)
+# The simulator (highway_sim) and the *_init.csv reader the fixture replays use (as the
+# init-CSV fuzz target takes it).
 pybind11_add_module(mthrl_highway_core MODULE
-  src/module.cpp src/python_config.cpp src/single_env.cpp src/vector_env.cpp)
+  src/module.cpp src/python_config.cpp src/single_env.cpp src/vector_env.cpp
+  ${highway}/init_csv.cpp ${highway}/csv_table.cpp)
 target_link_libraries(mthrl_highway_core PRIVATE mthrl::core highway_sim)
-target_include_directories(mthrl_highway_core PRIVATE ${PROJECT_SOURCE_DIR}/plugins/envs/highway)
 set_target_properties(mthrl_highway_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir}
                       BUILD_RPATH "$ORIGIN/../../lib" INSTALL_RPATH "$ORIGIN/../../lib")

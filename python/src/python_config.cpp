@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <string_view>
 
 #include "mthrl/config/composer.hpp"
 #include "mthrl/config/error.hpp"
@@ -48,8 +49,15 @@ mthrl::ConfigNode to_node(py::handle value, const std::string& path) {
   if (py::isinstance<py::bool_>(value)) {
     return mthrl::ConfigNode::scalar(value.cast<bool>() ? "true" : "false", kNowhere);
   }
-  if (py::isinstance<py::int_>(value)) {
-    return mthrl::ConfigNode::scalar(py::str(value).cast<std::string>(), kNowhere);
+  // NumPy scalars too: numpy.bool_ is no Python bool, numpy.int64 no int (numpy.float64 is a
+  // float), and sweeps over np.arange or np.linspace hand those out.
+  if (std::string_view(Py_TYPE(value.ptr())->tp_name) == "numpy.bool_") {
+    return mthrl::ConfigNode::scalar(PyObject_IsTrue(value.ptr()) ? "true" : "false", kNowhere);
+  }
+  if (py::isinstance<py::int_>(value) ||
+      (PyIndex_Check(value.ptr()) && !py::isinstance<py::float_>(value))) {
+    return mthrl::ConfigNode::scalar(
+        py::str(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>(), kNowhere);
   }
   if (py::isinstance<py::float_>(value)) {
     return mthrl::ConfigNode::scalar(real_text(value), kNowhere);

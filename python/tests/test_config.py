@@ -1,5 +1,6 @@
 """Config dicts go through the YAML schema: the same checks, the same messages, as ValueError."""
 
+import math
 import os
 import re
 import tempfile
@@ -98,20 +99,27 @@ class PythonValues(unittest.TestCase):
             HighwayEnv({"plugin": "highd"})
 
     def test_floats_round_trip_exactly(self):
-        # 0.1 + 0.2 has no short decimal form: the value must reach the env bit for bit.
-        speed = 0.1 + 0.2 + 18
-        env = HighwayEnv({"reward": {"target_speed": speed}})
-        same = HighwayEnv({"reward": {"target_speed": speed}})
-        other = HighwayEnv({"reward": {"target_speed": 18.3}})
-        rewards = [e.reset(seed=0) and e.step([0.0, 0.0])[1] for e in (env, same, other)]
-        self.assertEqual(rewards[0], rewards[1])
-        self.assertNotEqual(rewards[0], rewards[2])
+        # One ulp above pi/6 has no short decimal form: it must reach the env bit for bit.
+        x = math.nextafter(math.pi / 6, 1.0)
+        spec = mthrl_highway._core.check_config({"action": {"max_steering": x}})
+        self.assertEqual(spec["max_steering"], x)
+        self.assertEqual(HighwayEnv({"action": {"max_steering": x}}).action_space.high[0], x)
 
-    def test_tuples_and_numpy_floats_are_accepted(self):
-        HighwayEnv({"paper": {"speed_range": (15, np.float64(20.5))}})
+    def test_tuples_and_numpy_scalars_are_accepted(self):
+        a = HighwayEnv({"paper": {"speed_range": (15, np.float64(20.5))}, "lanes": np.int64(4),
+                        "terminate_off_road": np.bool_(False)})
+        b = HighwayEnv({"paper": {"speed_range": [15, 20.5]}, "lanes": 4,
+                        "terminate_off_road": False})
+        a.reset(seed=0)
+        b.reset(seed=0)
+        np.testing.assert_array_equal(a.vehicles(), b.vehicles())
+        self.assertEqual(dict_error({"lanes": np.int64(0)}), "env.lanes: must be >= 1, got 0")
 
     def test_infinity_is_written_as_yaml_inf(self):
-        self.assertEqual(dict_error({"duration": float("inf")}), yaml_error("  duration: .inf\n"))
+        spec = mthrl_highway._core.check_config({"duration": float("inf")})  # allowed, as .inf
+        self.assertEqual(spec["duration"], float("inf"))
+        self.assertEqual(dict_error({"paper": {"spawn_ahead": float("inf")}}),
+                         yaml_error("  paper: {spawn_ahead: .inf}\n"))
 
 
 class Presets(unittest.TestCase):
