@@ -50,6 +50,7 @@ if(MTHRL_PYTHON)
   if(NOT TARGET highway_sim)
     message(FATAL_ERROR "MTHRL_PYTHON=ON needs the highway env (envs/highway in MTHRL_ONLY_PLUGINS)")
   endif()
+  enable_testing()  # python/ registers its unittest suite with ctest
   add_subdirectory(python)
 endif()
 if(MTHRL_BUILD_TESTS)

@@ -14,8 +14,9 @@ find_package(pybind11 2.10 REQUIRED CONFIG)
 set(package_dir ${PROJECT_BINARY_DIR}/python/mthrl_highway)
 set(highway ${PROJECT_SOURCE_DIR}/plugins/envs/highway)
 # The simulator (highway_sim) and the *_init.csv reader the fixture replays use (as the
-# init-CSV fuzz target takes it).
-pybind11_add_module(mthrl_highway_core MODULE
+# init-CSV fuzz target takes it). NO_EXTRAS: no LTO (it would cover the module's few files only and
+# slow the link) and no stripping.
+pybind11_add_module(mthrl_highway_core MODULE NO_EXTRAS
   src/module.cpp src/python_config.cpp src/single_env.cpp src/vector_env.cpp
   ${highway}/init_csv.cpp ${highway}/csv_table.cpp)
 target_link_libraries(mthrl_highway_core PRIVATE mthrl::core highway_sim)
@@ -33,7 +34,6 @@ add_custom_target(mthrl_highway_package
 add_custom_target(mthrl_highway ALL DEPENDS mthrl_highway_core mthrl_highway_package)
 
 # The tests: unittest from the standard library, NumPy the only package needed.
-enable_testing()
 add_test(NAME python.mthrl_highway
          COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tests
                  -t ${CMAKE_CURRENT_SOURCE_DIR}/tests -v)
