@@ -55,13 +55,13 @@ class HighwayEnv(_Base):
 
         ``options={"init_csv": path}`` starts instead from every vehicle of a highway-env
         ``*_init.csv`` (the reference fixtures' format; the seed is then unused)."""
-        if gymnasium is not None:
-            super().reset(seed=seed)
         options = dict(options or {})
         init_csv = options.pop("init_csv", None)
         if options:
             raise ValueError(f"unknown reset option(s) {sorted(options)}; known: ['init_csv']")
-        episode_seed = self._seeds.next(seed)
+        episode_seed = self._seeds.next(seed)  # checks the seed
+        if gymnasium is not None:
+            super().reset(seed=seed)  # seeds self.np_random, as Gymnasium expects
         if init_csv is not None:
             self._env.reset_from_init_csv(str(init_csv))
         else:
