@@ -6,6 +6,12 @@ from . import _core
 from ._seeding import EpisodeSeeds
 from ._spaces import action_space, observation_space
 
+try:  # Gymnasium's name for the autoreset mode, where it is installed
+    from gymnasium.vector import AutoresetMode
+    _NEXT_STEP = AutoresetMode.NEXT_STEP
+except ImportError:
+    _NEXT_STEP = "NextStep"
+
 
 class VectorEnv:
     """N envs of one config, stepped together in C++ with the GIL released (one thread: other
@@ -20,7 +26,7 @@ class VectorEnv:
     bool, info["elapsed_steps"] int64) are views of buffers the vector env owns: no copy and no
     allocation per step; the next reset() or step() overwrites them."""
 
-    metadata = {"autoreset_mode": "NextStep"}
+    metadata = {"autoreset_mode": _NEXT_STEP}
 
     def __init__(self, config=None, num_envs=1):
         self._env = _core.VectorEnv(config, int(num_envs))

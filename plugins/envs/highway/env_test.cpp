@@ -59,8 +59,8 @@ TEST(HighwayConfig, ParitySwitchFollowsScenario) {
 
 // --- Seeding and actions ----------------------------------------------------------------------
 
-std::vector<double> rollout(HighwayEnvironment& env, std::uint64_t seed) {
-  env.reset(seed);
+// 50 steps of a fixed action script: every observation and reward.
+std::vector<double> run_steps(HighwayEnvironment& env) {
   std::vector<double> trace;
   std::vector<double> obs(env.spec().observation_size);
   for (int k = 0; k < 50; ++k) {
@@ -73,6 +73,11 @@ std::vector<double> rollout(HighwayEnvironment& env, std::uint64_t seed) {
   return trace;
 }
 
+std::vector<double> rollout(HighwayEnvironment& env, std::uint64_t seed) {
+  env.reset(seed);
+  return run_steps(env);
+}
+
 TEST(HighwayEnv, SameSeedSameEpisode) {
   for (const char* yaml : {"", "scenario: highway_env"}) {
     HighwayEnvironment env(highway_config(yaml));
@@ -82,6 +87,22 @@ TEST(HighwayEnv, SameSeedSameEpisode) {
     EXPECT_EQ(a, c) << yaml;
     EXPECT_NE(a, b) << yaml;
   }
+}
+
+// reset_to(the vehicles reset(seed) spawned) replays the episode of reset(seed).
+TEST(HighwayEnv, ResetToGivenVehiclesIsResetFromThem) {
+  for (const char* yaml : {"", "scenario: highway_env"}) {
+    HighwayEnvironment env(highway_config(yaml));
+    env.reset(5);
+    const std::vector<Vehicle> spawned(env.simulation().vehicles().begin(),
+                                       env.simulation().vehicles().end());
+    const std::vector<double> expected = rollout(env, 5);
+    env.reset_to(spawned);
+    EXPECT_EQ(env.scene().time(), 0.0) << yaml;
+    EXPECT_EQ(run_steps(env), expected) << yaml;
+  }
+  HighwayEnvironment env(highway_config(""));
+  EXPECT_THROW(env.reset_to({}), std::invalid_argument);
 }
 
 TEST(HighwayEnv, RejectsNonFiniteActionsWithoutSideEffects) {
