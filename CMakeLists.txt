@@ -40,6 +40,9 @@ endif()
 if(MTHRL_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+if(MTHRL_PYTHON)
+  enable_testing()  # python/ registers its unittest suite with ctest
+endif()
 
 add_subdirectory(core)
 if(MTHRL_BUILD_TESTS OR MTHRL_BUILD_BENCH)
@@ -50,7 +53,6 @@ if(MTHRL_PYTHON)
   if(NOT TARGET highway_sim)
     message(FATAL_ERROR "MTHRL_PYTHON=ON needs the highway env (envs/highway in MTHRL_ONLY_PLUGINS)")
   endif()
-  enable_testing()  # python/ registers its unittest suite with ctest
   add_subdirectory(python)
 endif()
 if(MTHRL_BUILD_TESTS)
