@@ -61,7 +61,8 @@ class HighwayEnv(_Base):
             raise ValueError(f"unknown reset option(s) {sorted(options)}; known: ['init_csv']")
         episode_seed = self._seeds.next(seed)  # checks the seed
         if gymnasium is not None:
-            super().reset(seed=seed)  # seeds self.np_random, as Gymnasium expects
+            # seeds self.np_random, as Gymnasium expects (with a Python int: it takes no others)
+            super().reset(seed=None if seed is None else episode_seed)
         if init_csv is not None:
             self._env.reset_from_init_csv(str(init_csv))
         else:

@@ -86,9 +86,14 @@ class Seeding(unittest.TestCase):
         again, _ = HighwayEnv(HIGHWAY_FAST_V0).reset(seed=5)
         self.assertFalse(np.array_equal(a, again))
 
+    def test_numpy_integer_seeds_are_seeds(self):
+        a, _ = HighwayEnv(HIGHWAY_FAST_V0).reset(seed=np.uint64(9))
+        b, _ = HighwayEnv(HIGHWAY_FAST_V0).reset(seed=9)
+        np.testing.assert_array_equal(a, b)
+
     def test_bad_seeds_are_value_errors(self):
         env = HighwayEnv(HIGHWAY_FAST_V0)
-        for seed in (-1, 2**64, 1.5, "0"):
+        for seed in (-1, 2**64, 1.5, "0", True, np.float64(1)):
             with self.assertRaises(ValueError):
                 env.reset(seed=seed)
 
