@@ -1,12 +1,19 @@
-"""The highway-env 1.12.1 reference rollouts (tests/fixtures/highway-env/env_*) replayed through
-the Python module, held to the C++ replay test's tolerance (replay_test.cpp: 1e-9).
+"""The highway-env 1.12.1 reference fixtures (tests/fixtures/highway-env/) replayed through the
+Python module, held to the C++ tests' tolerance (replay_test.cpp, dynamics_reference_test.cpp:
+1e-9).
 
-Through the Gymnasium API the module shows the state after each policy step, so this checks
-every policy-step row of *_policy.csv (reward, its terms, flags, the 5 x 5 observation) and the
-*_sim.csv rows of every vehicle at the frames that end a policy step (and the reset state); the
-frames in between are checked by the C++ test."""
+- The env rollouts (env_*): through the Gymnasium API the module shows the state after each
+  policy step, so this checks every policy-step row of *_policy.csv (reward, its terms, flags,
+  the 5 x 5 observation) and the *_sim.csv rows of every vehicle at the frames that end a policy
+  step (and the reset state); the frames in between are checked by the C++ test.
+- The kinematics (kin_*) whose command is set every step: the ego alone on the road, one frame
+  per policy step. Not kin_max_speed_clip_persist (its command is set once for 75 frames, and a
+  policy step sets it again), nor the idm_* road scenarios (IDM vehicles without lane changes,
+  which an *_init.csv cannot express): the C++ tests cover those."""
 
 import math
+import os
+import tempfile
 import unittest
 
 import numpy as np
@@ -89,6 +96,46 @@ class Replay(unittest.TestCase):
         policy, terminated = self.replay("env_highway_fast_v0_seed0_crash")
         self.assertEqual(len(policy), 5)  # the ego hits the vehicle ahead at policy step 5
         self.assertTrue(terminated)
+
+
+KINEMATIC_CASES = [  # file, v0, steering, acceleration, frequency [Hz]
+    ("kin_const_steer_acc_dt15.csv", 10.0, 0.1, 1.0, 15),
+    ("kin_const_steer_acc_dt5.csv", 10.0, 0.1, 1.0, 5),
+    ("kin_max_speed_clip_dt15.csv", 39.9, 0.05, 5.0, 15),
+]
+
+
+class Kinematics(unittest.TestCase):
+    def test_ego_alone_follows_the_bicycle_fixtures(self):
+        for name, v0, steering, acceleration, hz in KINEMATIC_CASES:
+            with self.subTest(fixture=name), tempfile.TemporaryDirectory() as tmp:
+                init = os.path.join(tmp, "ego_init.csv")
+                with open(init, "w") as f:
+                    f.write("vehicle,class,x,y,heading,speed,target_speed,DELTA,timer,lane_id,"
+                            f"check_collisions\n0,Vehicle,0,0,0,{v0!r},,,,0,1\n")
+                env = HighwayEnv({**HIGHWAY_FAST_V0, "simulation_frequency": hz,
+                                  "policy_frequency": hz, "duration": 10})
+                env.reset(options={"init_csv": init})
+                rows = read_csv(fixture(name))
+                columns = [VEHICLE_COLUMNS.index(c) for c in ("x", "y", "heading", "speed")]
+                applied = [VEHICLE_COLUMNS.index(c) for c in ("acc_cmd", "steer_cmd")]
+                worst = 0.0
+                for k, row in enumerate(rows):
+                    if k > 0:
+                        _, _, terminated, _, _ = env.step([steering, acceleration])
+                        self.assertFalse(terminated)
+                        ego = env.vehicles()[0]
+                        # row k - 1 holds the command integrated over the frame just run
+                        for c, column in zip(applied, ("acc_applied", "steer_applied")):
+                            d = abs(float(rows[k - 1][column]) - ego[c])
+                            worst = max(worst, d)
+                            self.assertLessEqual(d, TOLERANCE, f"{name} step {k - 1} {column}")
+                    ego = env.vehicles()[0]
+                    for c, column in zip(columns, ("x", "y", "heading", "speed")):
+                        d = abs(float(row[column]) - ego[c])
+                        worst = max(worst, d)
+                        self.assertLessEqual(d, TOLERANCE, f"{name} step {k} {column}")
+                print(f"\n{name}: {len(rows) - 1} steps, max |error| {worst:.3g}", end=" ")
 
 
 if __name__ == "__main__":
