@@ -9,6 +9,7 @@
 #include "mthrl/config/composer.hpp"
 #include "mthrl/config/error.hpp"
 #include "mthrl/config/schema.hpp"
+#include "mthrl/config/yaml_tree.hpp"
 #include "mthrl/plugin.hpp"
 
 namespace py = pybind11;
@@ -44,7 +45,12 @@ std::string real_text(py::handle value) {
 
 // Python values -> the tree the YAML parser would have built: scalars keep their text (a str is
 // a quoted scalar, so "3" stays a string, as `"3"` in YAML), lists become sequences, dicts maps.
-mthrl::ConfigNode to_node(py::handle value, const std::string& path) {
+// Nesting is capped as the YAML parser caps it (a dict that contains itself would not end).
+mthrl::ConfigNode to_node(py::handle value, const std::string& path, int depth = 0) {
+  if (depth > mthrl::kMaxYamlDepth) {
+    throw mthrl::ConfigError(kNowhere, path,
+                             fmt::format("nested deeper than {} levels", mthrl::kMaxYamlDepth));
+  }
   if (value.is_none()) return mthrl::ConfigNode::null(kNowhere);
   if (py::isinstance<py::bool_>(value)) {
     return mthrl::ConfigNode::scalar(value.cast<bool>() ? "true" : "false", kNowhere);
@@ -74,13 +80,13 @@ mthrl::ConfigNode to_node(py::handle value, const std::string& path) {
             fmt::format("keys must be strings, got {}", py::repr(key).cast<std::string>()));
       }
       const std::string name = key.cast<std::string>();
-      map.set(name, to_node(item, path + "." + name), kNowhere);
+      map.set(name, to_node(item, path + "." + name, depth + 1), kNowhere);
     }
     return map;
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     mthrl::ConfigNode list = mthrl::ConfigNode::sequence(kNowhere);
-    for (py::handle item : value) list.push_back(to_node(item, path));
+    for (py::handle item : value) list.push_back(to_node(item, path, depth + 1));
     return list;
   }
   throw mthrl::ConfigError(

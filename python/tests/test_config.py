@@ -93,6 +93,12 @@ class PythonValues(unittest.TestCase):
                                                 r"list or dict, got object"):
             HighwayEnv({"lanes": object()})
 
+    def test_a_dict_that_contains_itself_is_an_error(self):
+        loop = {}
+        loop["paper"] = loop
+        with self.assertRaisesRegex(ValueError, "nested deeper than 64 levels"):
+            HighwayEnv(loop)
+
     def test_plugin_key_must_name_highway(self):
         HighwayEnv({"plugin": "highway"})
         with self.assertRaisesRegex(ValueError, r"env\.plugin: .*'highway'"):
