@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "highway_env_reward.hpp"
 #include "init_csv.hpp"
@@ -29,7 +30,13 @@ void SingleEnv::reset(std::uint64_t seed) {
 }
 
 void SingleEnv::reset_from_init_csv(const std::string& path) {
-  env_.reset_to(highway::read_init_csv(path, env_.simulation().road()));
+  std::vector<highway::Vehicle> vehicles;
+  try {
+    vehicles = highway::read_init_csv(path, env_.simulation().road());
+  } catch (const std::runtime_error& e) {
+    throw py::value_error(e.what());  // a bad input file, as a bad config: ValueError
+  }
+  env_.reset_to(std::move(vehicles));
   env_.observe_normalised(observation_);
 }
 

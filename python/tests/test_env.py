@@ -1,5 +1,8 @@
 """HighwayEnv: the Gymnasium API, seeding, the observation buffer, bad actions."""
 
+import os
+import re
+import tempfile
 import unittest
 
 import numpy as np
@@ -151,6 +154,20 @@ class Actions(unittest.TestCase):
         env.reset(seed=2)
         flags = [env.step([0.0, 0.0])[3] for _ in range(4)]
         self.assertEqual(flags, [False, False, False, True])
+
+
+class InitCsv(unittest.TestCase):
+    def test_a_bad_init_csv_is_a_value_error_naming_file_line_and_column(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "bad_init.csv")
+            with open(path, "w") as f:
+                f.write("vehicle,class,x,y,heading,speed,target_speed,DELTA,timer,lane_id,"
+                        "check_collisions\n0,Vehicle,150,8,0,fast,,,,2,1\n")
+            env = HighwayEnv(HIGHWAY_FAST_V0)
+            with self.assertRaisesRegex(ValueError, re.escape(path) + ":2: column 'speed'"):
+                env.reset(options={"init_csv": path})
+            with self.assertRaisesRegex(ValueError, "missing.csv"):
+                env.reset(options={"init_csv": os.path.join(tmp, "missing.csv")})
 
 
 class Vehicles(unittest.TestCase):
