@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mthrl/driving/math.hpp"
 #include "simulation.hpp"
@@ -92,7 +93,11 @@ std::vector<double> place_in_segments(int m, const std::vector<Segment>& segment
 int PaperTraffic::vehicle_count(int lanes) const {
   const double mean_speed = 0.5 * (speed_min + speed_max);
   const double density = vc_ratio * capacity / 3600.0 / mean_speed;  // vehicles / m / lane
-  return static_cast<int>(std::lround(density * (spawn_behind + spawn_ahead) * lanes));
+  const double count = density * (spawn_behind + spawn_ahead) * lanes;
+  // Saturates, so that the config check refuses a huge (or .inf) V/C or capacity by its count
+  // instead of overflowing std::lround.
+  if (!(count < std::numeric_limits<int>::max())) return std::numeric_limits<int>::max();
+  return static_cast<int>(std::lround(count));
 }
 
 int PaperTraffic::max_vehicle_count(int lanes) const {
