@@ -40,8 +40,7 @@ TEST(HighwayConfig, RejectsImpossibleSettings) {
   EXPECT_NE(config_error("paper: {vc_ratio: 20}").find("env.paper.vc_ratio"), std::string::npos);
   // A density too large to count is refused too, not spawned as an empty road.
   EXPECT_NE(config_error("paper: {vc_ratio: .inf}").find("env.paper.vc_ratio"), std::string::npos);
-  EXPECT_NE(config_error("paper: {capacity: 1e300}").find("env.paper.vc_ratio"),
-            std::string::npos);
+  EXPECT_NE(config_error("paper: {capacity: 1e300}").find("env.paper.vc_ratio"), std::string::npos);
   EXPECT_NE(config_error("simulation_frequency: 15").find("env.simulation_frequency"),
             std::string::npos);
   EXPECT_NE(config_error("paper: {speed_range: [25, 15]}").find("env.paper.speed_range"),
