@@ -3,7 +3,7 @@
 (and highway-v0, the paper scenario), and, when highway_env is importable, highway-env 1.12.1's
 highway-fast-v0 on the same machine with the ratio of the two. See docs/python.md, "Bench".
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python/bench_steps.py [--seconds 2] [--csv F]
+    PYTHONPATH=build/python/python /usr/bin/python3 bench/python/bench_steps.py [--seconds 2] [--csv F]
 """
 
 import argparse
