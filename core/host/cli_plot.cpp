@@ -57,18 +57,27 @@ std::string header(int width, int height) {
 // Each script draws the methods `shown` (indices into `methods`: those with the figure's data).
 using Shown = std::vector<std::size_t>;
 
+// Method k's colour, the same in every figure: 16 that stay apart on white (gnuplot's own eight
+// repeat from the ninth method on, and Table II has 14 rows), then the same again.
+std::string colour(std::size_t k) {
+  static constexpr const char* kColours[] = {
+      "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+      "#bcbd22", "#17becf", "#000000", "#00008b", "#8b0000", "#006400", "#ff00ff", "#808000"};
+  return fmt::format("rgb '{}'", kColours[k % std::size(kColours)]);
+}
+
 std::string training_script(const std::vector<MethodRuns>& methods, const Shown& shown,
                             const fs::path& dir, int window) {
-  std::string s = header(900, 500);
+  std::string s = header(1100, 500);  // the key right of the plot, off the curves
   s += fmt::format(
       "set title 'Training: TR, moving average of {} episodes (band: min to max over the seeds)'\n"
-      "set xlabel 'episode'\nset ylabel 'TR'\nset key left top\nset grid\nplot ",
+      "set xlabel 'episode'\nset ylabel 'TR'\nset key outside right top\nset grid\nplot ",
       window);
   for (const std::size_t k : shown) {
     s += fmt::format(
-        "{}{} using 1:3:4 with filledcurves fs transparent solid 0.2 lc {} notitle, "
+        "{}{} using 1:3:4 with filledcurves fs transparent solid 0.15 lc {} notitle, "
         "'' using 1:2 with lines lw 2 lc {} title {}",
-        k == shown.front() ? "" : ", ", data(dir, "training", k), k + 1, k + 1,
+        k == shown.front() ? "" : ", ", data(dir, "training", k), colour(k), colour(k),
         quoted(methods[k].method));
   }
   return s + "\n";
@@ -114,7 +123,7 @@ std::string ttc_script(const std::vector<MethodRuns>& methods, const Shown& show
     s += fmt::format(
         "{}{} using ({}+$1):3:2:6:5 with candlesticks whiskerbars lc {}, "
         "'' using ({}+$1):4:4:4:4 with candlesticks lt -1",
-        i == 0 ? "" : ", ", data(dir, "ttc", shown[i]), 3 * i + 1, shown[i] + 1, 3 * i + 1);
+        i == 0 ? "" : ", ", data(dir, "ttc", shown[i]), 3 * i + 1, colour(shown[i]), 3 * i + 1);
   }
   return s + "\n";
 }
