@@ -98,10 +98,9 @@ struct Stored {
 
 }  // namespace
 
-void write_episode_progress(const EpisodeProgress& progress, metrics::EpisodeMetrics& metrics,
+void write_episode_progress(EpisodeProgress progress, metrics::EpisodeMetrics metrics,
                             std::ostream& out) {
-  EpisodeProgress copy = progress;  // visit_state takes its fields by reference
-  Stored s{.p = copy, .metrics = metrics};
+  Stored s{.p = progress, .metrics = metrics};
   s.seed_high = static_cast<std::int64_t>(progress.seed >> 32);
   s.seed_low = static_cast<std::int64_t>(progress.seed & 0xffffffffULL);
   s.action_params = column(progress.guidance.action.params);

@@ -33,8 +33,9 @@ struct EpisodeProgress {
   std::vector<std::int64_t> stat_counts;
 };
 
-// One framed state archive (rl::write_state) of `progress` and the episode's metric sums.
-void write_episode_progress(const EpisodeProgress& progress, metrics::EpisodeMetrics& metrics,
+// One framed state archive (rl::write_state) of `progress` and the episode's metric sums (taken
+// by value: the archive visits its fields by reference, so it writes from a copy of its own).
+void write_episode_progress(EpisodeProgress progress, metrics::EpisodeMetrics metrics,
                             std::ostream& out);
 
 // Reads what write_episode_progress wrote. `progress.z` and `progress.high_state` must have the

@@ -539,21 +539,20 @@ void Runner::save_episode_state(std::ostream& out) const {
   if (!in_episode_ || episode_mode_ != ActMode::kExplore) {
     throw std::logic_error("runner: save_episode_state() outside a training episode");
   }
-  const EpisodeProgress progress{.seed = episode_.seed,
-                                 .decisions = episode_.decisions,
-                                 .step = step_,
-                                 .z = z_,
-                                 .high_state = high_state_,
-                                 .segment_open = segment_open_,
-                                 .segment_steps = segment_steps_,
-                                 .segment_reward = segment_reward_,
-                                 .guidance = guidance_,
-                                 .high_executed = high_executed_,
-                                 .high_correction_active = high_correction_active_,
-                                 .stat_sums = stat_sums_,
-                                 .stat_counts = stat_counts_};
-  metrics::EpisodeMetrics metrics = metrics_;
-  write_episode_progress(progress, metrics, out);
+  EpisodeProgress progress{.seed = episode_.seed,
+                           .decisions = episode_.decisions,
+                           .step = step_,
+                           .z = z_,
+                           .high_state = high_state_,
+                           .segment_open = segment_open_,
+                           .segment_steps = segment_steps_,
+                           .segment_reward = segment_reward_,
+                           .guidance = guidance_,
+                           .high_executed = high_executed_,
+                           .high_correction_active = high_correction_active_,
+                           .stat_sums = stat_sums_,
+                           .stat_counts = stat_counts_};
+  write_episode_progress(std::move(progress), metrics_, out);
 }
 
 void Runner::load_episode_state(std::istream& in) {
