@@ -33,16 +33,20 @@ void VectorEnv::observe(std::size_t i) {
       std::span<float>(observations_.data() + i * observation_size_, observation_size_));
 }
 
+void VectorEnv::restart(std::size_t i, std::uint64_t seed) {
+  envs_[i]->reset(seed);
+  rewards_[i] = 0;
+  terminated_[i] = truncated_[i] = false;
+  elapsed_[i] = 0;
+}
+
 void VectorEnv::reset(std::uint64_t seed) {
   const std::size_t n = envs_.size();
   py::gil_scoped_release release;
   for (std::size_t i = 0; i < n; ++i) {
-    envs_[i]->reset(seed + i);
+    restart(i, seed + i);
     next_seed_[i] = seed + i + n;
     needs_reset_[i] = 0;
-    rewards_[i] = 0;
-    terminated_[i] = truncated_[i] = false;
-    elapsed_[i] = 0;
     observe(i);
   }
 }
@@ -67,11 +71,8 @@ void VectorEnv::step(py::array_t<double, py::array::c_style | py::array::forceca
   py::gil_scoped_release release;
   for (std::size_t i = 0; i < n; ++i) {
     if (needs_reset_[i]) {
-      envs_[i]->reset(next_seed_[i]);
+      restart(i, next_seed_[i]);
       next_seed_[i] += n;
-      rewards_[i] = 0;
-      terminated_[i] = truncated_[i] = false;
-      elapsed_[i] = 0;
     } else {
       const mthrl::StepResult r = envs_[i]->step(std::span<const double>(a.data() + 2 * i, 2));
       rewards_[i] = r.reward;

@@ -39,6 +39,8 @@ class VectorEnv {
 
  private:
   void observe(std::size_t i);
+  // A new episode of env i from `seed`, with its step results cleared (reset and autoreset).
+  void restart(std::size_t i, std::uint64_t seed);
 
   std::vector<std::unique_ptr<highway::HighwayEnvironment>> envs_;
   std::size_t observation_size_;
