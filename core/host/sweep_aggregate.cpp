@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "mthrl/io/atomic_file.hpp"
 #include "mthrl/io/csv_columns.hpp"
@@ -53,8 +54,12 @@ std::string driving_checks(const std::vector<MethodRuns>& methods) {
   return any ? md : "";
 }
 
-// The table of the runs' late validation, in Markdown and CSV.
-std::pair<std::string, std::string> validation_tables(const std::vector<MethodRuns>& methods) {
+// The table of the runs' late validation, in Markdown and CSV; none when no run validated.
+std::optional<std::pair<std::string, std::string>> validation_tables(
+    const std::vector<MethodRuns>& methods) {
+  const bool any_validated = std::any_of(methods.begin(), methods.end(),
+                                         [](const MethodRuns& m) { return !m.validation.empty(); });
+  if (!any_validated) return std::nullopt;
   std::string md = fmt::format(
       "| Method | runs | TR, last {0} | CR_episode, last {0} | TR, last | last at episode |\n"
       "|:---|---:|---:|---:|---:|---:|\n",
@@ -76,7 +81,7 @@ std::pair<std::string, std::string> validation_tables(const std::vector<MethodRu
     csv += fmt::format("{},{},{},{},{},{}\n", m.method, m.validation.size(), mean.tr / n,
                        mean.cr_episode / n, mean.last_tr / n, mean.last_episode);
   }
-  return {md, csv};
+  return std::pair{md, csv};
 }
 
 }  // namespace
@@ -203,8 +208,8 @@ AggregateReport aggregate_sweep(const SweepPlan& plan) {
         "relative to the lane, to 1 degree; 90 means 90 or more).\n\n{}",
         checks);
   }
-  const auto [validation_md, validation_csv] = validation_tables(c.methods);
-  if (validation_csv.find('\n') + 1 < validation_csv.size()) {
+  if (const auto validation = validation_tables(c.methods)) {
+    const auto& [validation_md, validation_csv] = *validation;
     report.markdown += fmt::format(
         "\nValidation during training (eval.csv: greedy episodes on validation seeds, disjoint "
         "from the test seeds; the mean over the method's runs). What tuning picks by.\n\n{}",

@@ -117,6 +117,9 @@ TEST(Sweep, WorkersAndASlurmArrayAggregateExactlyAsASerialRun) {
   EXPECT_EQ(rows[0], "stat,method,TR,DS,TLC,AS,AA,CDD,CR_step,CR_episode,TTC_T,TTC_C");
   EXPECT_THAT(rows[1], StartsWith("pooled,mthrl_h,"));
   EXPECT_THAT(rows[4], StartsWith("seed_means,ppo,"));
+  // No run validated (runner.eval_every=0): no validation table.
+  EXPECT_FALSE(fs::exists(serial / "validation.csv"));
+  EXPECT_THAT(table, ::testing::Not(HasSubstr("Validation during training")));
   // Every run directory is complete and records its build.
   const std::vector<std::string> dirs = run_dirs(serial);
   ASSERT_EQ(dirs.size(), 4u);
