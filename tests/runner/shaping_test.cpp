@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "mthrl/guidance.hpp"
+
 namespace mthrl::runner {
 namespace {
 

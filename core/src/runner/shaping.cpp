@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mthrl/config/key_table.hpp"
+#include "mthrl/guidance.hpp"
 
 namespace mthrl::runner {
 namespace {

@@ -12,7 +12,10 @@
 #include "mthrl/config/key_spec.hpp"
 #include "mthrl/config/settings.hpp"
 #include "mthrl/export.hpp"
-#include "mthrl/guidance.hpp"
+
+namespace mthrl {
+struct MotionGuidance;  // guidance.hpp; declared only, so that runner_options.hpp stays light
+}  // namespace mthrl
 
 namespace mthrl::runner {
 
