@@ -5,6 +5,8 @@
 //   fig4_acceleration_speed  joint distribution of speed and acceleration in the test episodes
 //   fig5_steering_cdd        joint distribution of CDD and steering
 //   fig6_ttc                 boxplots of TTC-C and TTC-T
+//   fig6_ttc_closing         the same over the steps with TTC below the 10 s cap, where a
+//                            neighbour closes in (most steps sit at the cap, collapsing fig6_ttc)
 // One curve or panel per method (a sweep's rows). The data and the gnuplot scripts stay in
 // DIR/data, so a figure can be restyled by hand. Default DIR: RUN_DIR/plots.
 
@@ -12,6 +14,8 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <stdexcept>
 
 #include "child_process.hpp"
@@ -25,6 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using plot::MethodRuns;
 using Joint = metrics::StepDistributions::Joint;
+using Ttc = metrics::StepDistributions::Ttc;
 
 struct PlotArgs {
   std::string dir;
@@ -104,17 +109,20 @@ std::string joint_script(const std::vector<MethodRuns>& methods, const Shown& sh
   return s + "unset multiplot\n";
 }
 
-std::string ttc_script(const std::vector<MethodRuns>& methods, const Shown& shown,
-                       const fs::path& dir) {
+// Fig. 6's boxplots, two per method (TTC-C, TTC-T), from the rows of `stem`_k.dat;
+// label(k, "C" or "T") names method k's boxes.
+std::string ttc_script(const Shown& shown, const fs::path& dir, const std::string& stem,
+                       const std::string& title,
+                       const std::function<std::string(std::size_t, const char*)>& label) {
   std::string s = header(std::max(500, 160 * static_cast<int>(shown.size()) + 200), 450);
-  s += "set title 'Time to collision in the test episodes (capped at 10 s; whiskers: 1.5 IQR)'\n"
-       "set style fill solid 0.3\nset boxwidth 0.8\n"
-       "set ylabel 'TTC [s]'\nset yrange [0:10.5]\nset key off\n";
+  s += fmt::format(
+      "set title {}\nset style fill solid 0.3\nset boxwidth 0.8\n"
+      "set ylabel 'TTC [s]'\nset yrange [0:10.5]\nset key off\n",
+      quoted(title));
   s += fmt::format("set xrange [0:{}]\nset xtics (", 3 * shown.size());
   for (std::size_t i = 0; i < shown.size(); ++i) {
-    const std::string& method = methods[shown[i]].method;
-    s += fmt::format("{}{} {}, {} {}", i == 0 ? "" : ", ", quoted(method + " C"), 3 * i + 1,
-                     quoted(method + " T"), 3 * i + 2);
+    s += fmt::format("{}{} {}, {} {}", i == 0 ? "" : ", ", quoted(label(shown[i], "C")), 3 * i + 1,
+                     quoted(label(shown[i], "T")), 3 * i + 2);
   }
   // Rows "k whisker_low q1 median q3 whisker_high": the box at x = 3 method + k + 1, then its
   // median as a flat candlestick.
@@ -123,7 +131,7 @@ std::string ttc_script(const std::vector<MethodRuns>& methods, const Shown& show
     s += fmt::format(
         "{}{} using ({}+$1):3:2:6:5 with candlesticks whiskerbars lc {}, "
         "'' using ({}+$1):4:4:4:4 with candlesticks lt -1",
-        i == 0 ? "" : ", ", data(dir, "ttc", shown[i]), 3 * i + 1, colour(shown[i]), 3 * i + 1);
+        i == 0 ? "" : ", ", data(dir, stem, shown[i]), 3 * i + 1, colour(shown[i]), 3 * i + 1);
   }
   return s + "\n";
 }
@@ -164,7 +172,10 @@ int plot_verb(const PlotArgs& args) {
   const fs::path data_dir = out / "data";
   fs::create_directories(data_dir);
 
-  Shown curves, tested;  // the methods with a training curve; with test distributions
+  // The methods with a training curve; with test distributions; with test steps below the TTC cap.
+  Shown curves, tested, closing;
+  // Per method, the share of its test steps with TTC-C and TTC-T below the cap [%].
+  std::vector<std::array<double, 2>> closing_share(methods.size());
   for (std::size_t k = 0; k < methods.size(); ++k) {
     const MethodRuns& m = methods[k];
     const auto file = [&](const char* stem) {
@@ -176,7 +187,11 @@ int plot_verb(const PlotArgs& args) {
       tested.push_back(k);
       plot::write_joint_histogram(test, Joint::kAccelerationSpeed, file("acceleration_speed"));
       plot::write_joint_histogram(test, Joint::kSteeringCdd, file("steering_cdd"));
-      plot::write_ttc_boxes(test, file("ttc"));
+      plot::write_ttc_boxes(test, plot::TtcSteps::kAll, file("ttc"));
+      plot::write_ttc_boxes(test, plot::TtcSteps::kBelowCap, file("ttc_closing"));
+      closing_share[k] = {test.percent_below_cap(Ttc::kCurrent),
+                          test.percent_below_cap(Ttc::kTarget)};
+      if (closing_share[k][0] > 0 || closing_share[k][1] > 0) closing.push_back(k);
     }
   }
   std::vector<fs::path> figures;
@@ -198,7 +213,28 @@ int plot_verb(const PlotArgs& args) {
                             "CDD and steering in the test episodes", Joint::kSteeringCdd, "CDD [m]",
                             "steering [rad]"),
                out, data_dir));
-    add(render("fig6_ttc", ttc_script(methods, tested, data_dir), out, data_dir));
+    const auto name = [&](std::size_t k, const char* ttc) {
+      return fmt::format("{} {}", methods[k].method, ttc);
+    };
+    add(render("fig6_ttc",
+               ttc_script(tested, data_dir, "ttc",
+                          "Time to collision in the test episodes (capped at 10 s; whiskers: 1.5 "
+                          "IQR)",
+                          name),
+               out, data_dir));
+  }
+  if (!closing.empty()) {
+    const auto name_and_share = [&](std::size_t k, const char* ttc) {
+      // %% is gnuplot's: a tic label is a format.
+      return fmt::format("{} {} {:.1f}%%", methods[k].method, ttc,
+                         closing_share[k][ttc[0] == 'C' ? 0 : 1]);
+    };
+    add(render("fig6_ttc_closing",
+               ttc_script(closing, data_dir, "ttc_closing",
+                          "TTC of the test steps where a neighbour closes in (below the 10 s cap; "
+                          "the labels give their share of the steps)",
+                          name_and_share),
+               out, data_dir));
   }
   if (figures.empty()) {
     throw std::invalid_argument(
@@ -218,6 +254,9 @@ int plot_verb(const PlotArgs& args) {
   };
   left_out(curves, "Fig. 3", "no progress.csv rows");
   left_out(tested, "Figs. 4-6", "no test/distributions.csv; run mthrl eval first");
+  if (!tested.empty()) {
+    left_out(closing, "fig6_ttc_closing", "no test step with a TTC below the 10 s cap");
+  }
   return kExitOk;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "mthrl/io/atomic_file.hpp"
@@ -105,13 +106,17 @@ void write_joint_histogram(const metrics::StepDistributions& d,
   write_file_atomically(out, text);
 }
 
-void write_ttc_boxes(const metrics::StepDistributions& d, const fs::path& out) {
+void write_ttc_boxes(const metrics::StepDistributions& d, TtcSteps steps, const fs::path& out) {
   using Ttc = metrics::StepDistributions::Ttc;
-  std::string text = "# k whisker_low q1 median q3 whisker_high [s]; k 0: TTC-C, 1: TTC-T\n";
+  std::string text =
+      fmt::format("# k whisker_low q1 median q3 whisker_high [s]; k 0: TTC-C, 1: TTC-T; {}\n",
+                  steps == TtcSteps::kAll ? "all test steps" : "the test steps below the 10 s cap");
   for (const Ttc which : {Ttc::kCurrent, Ttc::kTarget}) {
-    const metrics::TtcBox b = d.box(which);
-    text += fmt::format("{} {} {} {} {} {}\n", static_cast<int>(which), b.whisker_low, b.q1,
-                        b.median, b.q3, b.whisker_high);
+    const std::optional<metrics::TtcBox> b =
+        steps == TtcSteps::kAll ? d.box(which) : d.box_below_cap(which);
+    if (!b) continue;
+    text += fmt::format("{} {} {} {} {} {}\n", static_cast<int>(which), b->whisker_low, b->q1,
+                        b->median, b->q3, b->whisker_high);
   }
   write_file_atomically(out, text);
 }

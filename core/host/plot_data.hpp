@@ -39,8 +39,13 @@ void write_joint_histogram(const metrics::StepDistributions& d,
                            metrics::StepDistributions::Joint joint,
                            const std::filesystem::path& out);
 
+// Which test steps a TTC box holds: all of them (Fig. 6), or those below the 10 s cap, where a
+// neighbour closes in (Fig. 6 below the cap).
+enum class TtcSteps { kAll, kBelowCap };
+
 // Fig. 6: the boxes of TTC-C and TTC-T, rows "k whisker_low q1 median q3 whisker_high" with k 0
-// (TTC-C) and 1 (TTC-T).
-void write_ttc_boxes(const metrics::StepDistributions& d, const std::filesystem::path& out);
+// (TTC-C) and 1 (TTC-T); below the cap, a TTC without such steps has no row.
+void write_ttc_boxes(const metrics::StepDistributions& d, TtcSteps steps,
+                     const std::filesystem::path& out);
 
 }  // namespace mthrl::host::plot

@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "mthrl/metrics/step_distributions.hpp"
 #include "support/host_run.hpp"
 #include "support/test_paths.hpp"
 
@@ -18,6 +19,7 @@ using testing::lines;
 using testing::read;
 using testing::run_host;
 using testing::shipped_config;
+using Ttc = metrics::StepDistributions::Ttc;
 
 constexpr bool kAllPlugins = MTHRL_ALL_PLUGINS;
 
@@ -33,16 +35,16 @@ std::filesystem::path evaluated_run(const std::filesystem::path& dir, const std:
   return dir;
 }
 
-const char* const kFigures[] = {"fig3_training", "fig4_acceleration_speed", "fig5_steering_cdd",
-                                "fig6_ttc"};
+const std::vector<std::string> kFigures = {"fig3_training", "fig4_acceleration_speed",
+                                           "fig5_steering_cdd", "fig6_ttc"};
 
-void expect_figures(const std::filesystem::path& plots) {
-  for (const char* name : kFigures) {
-    const std::string png = read(plots / (std::string(name) + ".png"));
+void expect_figures(const std::filesystem::path& plots, std::vector<std::string> names = kFigures) {
+  for (const std::string& name : names) {
+    const std::string png = read(plots / (name + ".png"));
     ASSERT_GT(png.size(), 1000u) << name;
     EXPECT_EQ(png.substr(1, 3), "PNG") << name;
-    EXPECT_THAT(read(plots / (std::string(name) + ".svg")), HasSubstr("<svg")) << name;
-    EXPECT_TRUE(std::filesystem::exists(plots / "data" / (std::string(name) + ".gp"))) << name;
+    EXPECT_THAT(read(plots / (name + ".svg")), HasSubstr("<svg")) << name;
+    EXPECT_TRUE(std::filesystem::exists(plots / "data" / (name + ".gp"))) << name;
   }
 }
 
@@ -51,8 +53,18 @@ TEST(Plot, DrawsFigs3To6OfARun) {
   const std::filesystem::path run = evaluated_run(testing::scratch_dir("run") / "run", "1");
   const HostRun plot = run_host({"plot", run.string(), "--window", "2"});
   ASSERT_EQ(plot.status, 0) << plot.err;
-  EXPECT_EQ(lines(plot.out).size(), 8u) << plot.out;
   expect_figures(run / "plots");
+  // The TTC boxes below the cap: drawn where a test step had a neighbour closing in.
+  const metrics::StepDistributions test =
+      metrics::StepDistributions::read_csv(run / "test" / "distributions.csv");
+  if (test.percent_below_cap(Ttc::kCurrent) > 0 || test.percent_below_cap(Ttc::kTarget) > 0) {
+    EXPECT_EQ(lines(plot.out).size(), 10u) << plot.out;
+    expect_figures(run / "plots", {"fig6_ttc_closing"});
+  } else {
+    EXPECT_EQ(lines(plot.out).size(), 9u) << plot.out;
+    EXPECT_THAT(plot.out, HasSubstr("(fig6_ttc_closing without mthrl_h: no test step with a TTC "
+                                    "below the 10 s cap)"));
+  }
   // The training curve: a moving average of 2 over the 3 episodes, one run, so no band.
   const std::vector<std::string> curve = lines(read(run / "plots" / "data" / "training_0.dat"));
   ASSERT_EQ(curve.size(), 4u);
@@ -79,6 +91,17 @@ TEST(Plot, DrawsOneCurveWithASeedBandPerMethodOfASweep) {
             0);
   ASSERT_EQ(run_host({"eval", rule.string(), "--episodes", "1", "--set", "env.duration=10"}).status,
             0);
+  // The rule's test steps replaced by five known ones: TTC-C 2, 4, 6 s and twice the cap, TTC-T
+  // always at the cap.
+  metrics::StepDistributions known;
+  for (const double ttc : {2.0, 4.0, 6.0, 10.0, 10.0}) {
+    metrics::StepSample step;
+    step.speed = 20;
+    step.ttc_current = ttc;
+    step.ttc_target = 10;
+    known.add(step);
+  }
+  known.write_csv(rule / "test" / "distributions.csv");
   // A run kept as a results directory keeps: no weights, no steps.csv.
   std::filesystem::remove_all(sweep / "runs" / "mthrl_h-s1" / "model");
   std::filesystem::remove(sweep / "runs" / "mthrl_h-s1" / "test" / "steps.csv");
@@ -86,6 +109,14 @@ TEST(Plot, DrawsOneCurveWithASeedBandPerMethodOfASweep) {
   const HostRun plot = run_host({"plot", sweep.string(), "--out", out.string()});
   ASSERT_EQ(plot.status, 0) << plot.err;
   expect_figures(out);
+  expect_figures(out, {"fig6_ttc_closing"});
+  // Below the cap: the rule's TTC-C box of 2, 4 and 6 s (the bins' centres), no TTC-T box, and
+  // the shares in the labels.
+  EXPECT_EQ(read(out / "data" / "ttc_closing_0.dat"),
+            "# k whisker_low q1 median q3 whisker_high [s]; k 0: TTC-C, 1: TTC-T; the test steps "
+            "below the 10 s cap\n0 2.005 4.005 4.005 6.005 6.005\n");
+  const std::string closing = read(out / "data" / "fig6_ttc_closing.gp");
+  EXPECT_THAT(closing, HasSubstr("\"idm_stanley C 60.0%%\" 1, \"idm_stanley T 0.0%%\" 2"));
   EXPECT_THAT(plot.out, HasSubstr("(Fig. 3 without idm_stanley: no progress.csv rows)"));
   const std::string fig3 = read(out / "data" / "fig3_training.gp");
   EXPECT_THAT(fig3, HasSubstr("title \"mthrl_h\""));

@@ -55,6 +55,28 @@ TEST(StepDistributionsTest, BoxesAreQuartilesWithWhiskersWithinOneAndAHalfBoxes)
   EXPECT_THROW(StepDistributions().box(Ttc::kTarget), std::logic_error);
 }
 
+TEST(StepDistributionsTest, TheBoxBelowTheCapLeavesOutTheStepsWithoutAClosingNeighbour) {
+  StepDistributions d;
+  for (double ttc : {1.0, 2.0, 3.0, 4.0, 5.0, 10.0, 10.0, 10.0, 12.0}) d.add(sample(20, 0, ttc, 2));
+  const std::optional<TtcBox> current = d.box_below_cap(Ttc::kCurrent);
+  ASSERT_TRUE(current.has_value());
+  EXPECT_DOUBLE_EQ(current->q1, 2.005);  // ranks 1, 2, 3 of the 5 below the cap
+  EXPECT_DOUBLE_EQ(current->median, 3.005);
+  EXPECT_DOUBLE_EQ(current->q3, 4.005);
+  EXPECT_DOUBLE_EQ(current->whisker_low, 1.005);
+  EXPECT_DOUBLE_EQ(current->whisker_high, 5.005);
+  EXPECT_DOUBLE_EQ(d.percent_below_cap(Ttc::kCurrent), 100.0 * 5 / 9);
+  EXPECT_DOUBLE_EQ(d.percent_below_cap(Ttc::kTarget), 100);
+  EXPECT_DOUBLE_EQ(d.box_below_cap(Ttc::kTarget)->median, 2.005);
+
+  StepDistributions open_road;
+  open_road.add(sample(20, 0, 10, 30));
+  EXPECT_FALSE(open_road.box_below_cap(Ttc::kCurrent).has_value());
+  EXPECT_DOUBLE_EQ(open_road.percent_below_cap(Ttc::kTarget), 0);
+  EXPECT_FALSE(StepDistributions().box_below_cap(Ttc::kCurrent).has_value());
+  EXPECT_DOUBLE_EQ(StepDistributions().percent_below_cap(Ttc::kCurrent), 0);
+}
+
 TEST(StepDistributionsTest, ChecksForGamingTheRewardCountSlowStepsAndHeadingExtremes) {
   StepDistributions d;
   for (int i = 0; i < 10; ++i) {

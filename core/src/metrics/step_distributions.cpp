@@ -49,6 +49,28 @@ int bin_of_rank(const std::vector<std::int64_t>& counts, std::int64_t k) {
   return static_cast<int>(counts.size()) - 1;
 }
 
+// The box of `n` TTCs counted on the TTC bins.
+TtcBox box_of(const std::vector<std::int64_t>& counts, std::int64_t n) {
+  const auto quantile = [&](double p) {
+    return ttc_value(bin_of_rank(counts, static_cast<std::int64_t>(p * (n - 1) + 0.5)));
+  };
+  TtcBox box{.whisker_low = 0,
+             .q1 = quantile(0.25),
+             .median = quantile(0.5),
+             .q3 = quantile(0.75),
+             .whisker_high = 0};
+  const double reach = 1.5 * (box.q3 - box.q1);
+  box.whisker_low = box.q1;
+  box.whisker_high = box.q3;
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    if (counts[b] == 0) continue;
+    const double v = ttc_value(static_cast<int>(b));
+    if (v >= box.q1 - reach) box.whisker_low = std::min(box.whisker_low, v);
+    if (v <= box.q3 + reach) box.whisker_high = std::max(box.whisker_high, v);
+  }
+  return box;
+}
+
 std::int64_t whole(double value, const std::filesystem::path& path, std::size_t row,
                    const char* column) {
   if (!(value >= 0) || value != std::floor(value) || value > 9.0e15) {
@@ -140,25 +162,21 @@ double StepDistributions::percent(Joint joint, int x, int y) const {
 
 TtcBox StepDistributions::box(Ttc which) const {
   if (steps_ == 0) throw std::logic_error("StepDistributions::box: no steps");
-  const std::vector<std::int64_t>& counts = ttc_[static_cast<std::size_t>(which)];
-  const auto quantile = [&](double p) {
-    return ttc_value(bin_of_rank(counts, static_cast<std::int64_t>(p * (steps_ - 1) + 0.5)));
-  };
-  TtcBox box{.whisker_low = 0,
-             .q1 = quantile(0.25),
-             .median = quantile(0.5),
-             .q3 = quantile(0.75),
-             .whisker_high = 0};
-  const double reach = 1.5 * (box.q3 - box.q1);
-  box.whisker_low = box.q1;
-  box.whisker_high = box.q3;
-  for (int b = 0; b <= kTtcBins; ++b) {
-    if (counts[static_cast<std::size_t>(b)] == 0) continue;
-    const double v = ttc_value(b);
-    if (v >= box.q1 - reach) box.whisker_low = std::min(box.whisker_low, v);
-    if (v <= box.q3 + reach) box.whisker_high = std::max(box.whisker_high, v);
-  }
-  return box;
+  return box_of(ttc_[static_cast<std::size_t>(which)], steps_);
+}
+
+std::optional<TtcBox> StepDistributions::box_below_cap(Ttc which) const {
+  std::vector<std::int64_t> counts = ttc_[static_cast<std::size_t>(which)];
+  const std::int64_t below = steps_ - counts.back();
+  if (below == 0) return std::nullopt;
+  counts.back() = 0;
+  return box_of(counts, below);
+}
+
+double StepDistributions::percent_below_cap(Ttc which) const {
+  if (steps_ == 0) return 0;
+  const std::int64_t at_cap = ttc_[static_cast<std::size_t>(which)].back();
+  return 100.0 * static_cast<double>(steps_ - at_cap) / static_cast<double>(steps_);
 }
 
 void StepDistributions::write_csv(const std::filesystem::path& path) const {

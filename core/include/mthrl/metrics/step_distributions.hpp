@@ -26,6 +26,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,12 @@ class MTHRL_API StepDistributions {
   double percent(Joint joint, int x, int y) const;
   // Fig. 6's box of a TTC; std::logic_error without steps.
   TtcBox box(Ttc which) const;
+  // The box of the steps with a TTC below the cap, those where a neighbour closes in: where
+  // most steps sit at the cap, box() collapses onto it and this one still tells methods apart.
+  // None without such steps.
+  std::optional<TtcBox> box_below_cap(Ttc which) const;
+  // The share of the steps with a TTC below the cap, in percent (0 without steps).
+  double percent_below_cap(Ttc which) const;
   // The share of the steps slower than `speed` [m/s] in percent, counting the 1 m/s speed bins
   // wholly below it (exact for whole numbers).
   double percent_slower_than(double speed) const;
