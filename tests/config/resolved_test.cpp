@@ -47,6 +47,26 @@ TEST_F(ResolvedTest, HasAShapingSectionOnlyWhereTheConfigHasOne) {
   EXPECT_EQ(validate(out).shaping->values(), config.shaping->values());
 }
 
+TEST_F(ResolvedTest, TheAccelerationRefundIsListedOnlyWhereItIsATerm) {
+  // Added after runs were made with the section: at 0 it leaves their resolved configs, and so
+  // their sweep identities, as they were.
+  const std::string head = "high: {plugin: fixture}\nshaping: {guidance_tracking: 1";
+  const ConfigNode without = resolved_config(validate(write("c.yaml", head + "}\n")), registry_);
+  EXPECT_EQ(without.find("shaping")->find("acceleration_refund"), nullptr);
+  EXPECT_EQ(without.find("shaping")->find("violation")->text(), "0");
+  const ConfigNode at_zero =
+      resolved_config(validate(write("c.yaml", head + ", acceleration_refund: 0}\n")), registry_);
+  EXPECT_EQ(at_zero.to_yaml(), without.to_yaml());
+  const ExperimentConfig refunded =
+      validate(write("c.yaml", head + ", acceleration_refund: 0.25}\n"));
+  const ConfigNode with = resolved_config(refunded, registry_);
+  ASSERT_NE(with.find("shaping")->find("acceleration_refund"), nullptr);
+  EXPECT_EQ(with.find("shaping")->find("acceleration_refund")->text(), "0.25");
+  const auto out = dir_ / "resolved.yaml";
+  write_resolved_config(out, refunded, registry_);
+  EXPECT_EQ(validate(out).shaping->values(), refunded.shaping->values());
+}
+
 TEST_F(ResolvedTest, WritingReplacesTheFileAtomically) {
   auto out = dir_ / "resolved.yaml";
   testing::write_file(out, "old contents\n");

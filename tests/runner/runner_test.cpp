@@ -333,7 +333,7 @@ std::string model_bytes(const Runner& runner) {
 // shaping cannot change what the policies do), and what the guidance tracking term should be at
 // the guidance the step left.
 struct ShapingProbe {
-  std::vector<double> added, expected_tracking;
+  std::vector<double> added, expected_tracking, accelerations;
   bool ended_early = false;  // before the env's 10 s: by a violation (there is no safety module)
 };
 
@@ -347,6 +347,7 @@ ShapingProbe shaping_probe(const Shaping& shaping) {
     probe.added.push_back(s.training_reward - s.scoring_reward);
     probe.expected_tracking.push_back(-shaping.guidance_tracking *
                                       lateral_tracking_error(*runner.current_guidance()));
+    probe.accelerations.push_back(s.acceleration);
   });
   const EpisodeResult r = runner.run_episode(Runner::training_seed(4, 0), ActMode::kGreedy);
   probe.ended_early = r.metrics.time_s < 10 - 1e-9;
@@ -372,6 +373,17 @@ TEST(Runner, TheGuidanceTrackingTermIsInTheTrainingRewardOnly) {
     total += some.added[i];
   }
   EXPECT_LT(total, 0.0);  // the ego is off its path somewhere in the episode
+}
+
+TEST(Runner, TheAccelerationRefundIsInTheTrainingRewardOnly) {
+  const ShapingProbe p = shaping_probe({.acceleration_refund = 0.3});
+  ASSERT_FALSE(p.added.empty());
+  double total = 0;
+  for (std::size_t i = 0; i < p.added.size(); ++i) {
+    EXPECT_NEAR(p.added[i], 0.3 * std::abs(p.accelerations[i]), 1e-12) << "step " << i;
+    total += p.added[i];
+  }
+  EXPECT_GT(total, 0.0);  // the untrained low level accelerates somewhere
 }
 
 TEST(Runner, TheSameSeedGivesTheSameRun) {

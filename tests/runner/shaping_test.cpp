@@ -25,13 +25,23 @@ TEST(Shaping, TheTrackingErrorIsTheNextPointsLateralDistance) {
 
 TEST(Shaping, TheRewardIsMinusTheWeightTimesTheErrorPlusTheViolationTerm) {
   const MotionGuidance g = guidance_with({{.x = 2, .y = 0.5}}, 4);
-  EXPECT_DOUBLE_EQ(shaping_reward({.guidance_tracking = 0.2}, &g, false), -0.1);
-  EXPECT_DOUBLE_EQ(shaping_reward({.guidance_tracking = 0.2}, nullptr, false), 0.0);
-  EXPECT_DOUBLE_EQ(shaping_reward({.guidance_tracking = 0.2, .violation = -40}, &g, true), -40.1);
-  EXPECT_DOUBLE_EQ(shaping_reward({.violation = -40}, &g, false), 0.0);
-  EXPECT_DOUBLE_EQ(shaping_reward({}, &g, true), 0.0);
+  EXPECT_DOUBLE_EQ(shaping_reward({.guidance_tracking = 0.2}, {.guidance = &g}), -0.1);
+  EXPECT_DOUBLE_EQ(shaping_reward({.guidance_tracking = 0.2}, {}), 0.0);
+  EXPECT_DOUBLE_EQ(shaping_reward({.guidance_tracking = 0.2, .violation = -40},
+                                  {.guidance = &g, .violation = true}),
+                   -40.1);
+  EXPECT_DOUBLE_EQ(shaping_reward({.violation = -40}, {.guidance = &g}), 0.0);
+  EXPECT_DOUBLE_EQ(shaping_reward({}, {.guidance = &g, .violation = true, .acceleration = 2}), 0.0);
   EXPECT_FALSE(Shaping{}.any());
   EXPECT_TRUE(Shaping{.violation = -1}.any());
+}
+
+TEST(Shaping, TheAccelerationRefundPaysBackPerUnitOfAccelerationEitherWay) {
+  const Shaping refund{.acceleration_refund = 0.4};
+  EXPECT_TRUE(refund.any());
+  EXPECT_DOUBLE_EQ(shaping_reward(refund, {.acceleration = -2.5}), 1.0);  // braking
+  EXPECT_DOUBLE_EQ(shaping_reward(refund, {.acceleration = 0.5}), 0.2);
+  EXPECT_DOUBLE_EQ(shaping_reward(refund, {.acceleration = 0}), 0.0);
 }
 
 }  // namespace

@@ -37,9 +37,11 @@ void put(ConfigNode& section, const std::string& name, ConfigNode value) {
   node->set(name.substr(start), std::move(value), kResolved);
 }
 
-// The keys of one section, in declaration order.
-void put_keys(ConfigNode& node, const std::vector<KeySpec>& keys, const Settings& settings) {
+// The keys of one section that `listed` admits (default: all), in declaration order.
+void put_keys(ConfigNode& node, const std::vector<KeySpec>& keys, const Settings& settings,
+              bool (*listed)(const std::string&, const Settings&) = nullptr) {
   for (const auto& key : keys) {
+    if (listed != nullptr && !listed(key.name(), settings)) continue;
     put(node, key.name(), value_node(key, settings.values().at(key.name())));
   }
 }
@@ -61,7 +63,7 @@ ConfigNode resolved_config(const ExperimentConfig& config, const Registry& regis
   // Only where the config has one: a config without shaping resolves as before it existed.
   if (config.shaping) {
     ConfigNode shaping = ConfigNode::map(kResolved);
-    put_keys(shaping, runner::shaping_keys(), *config.shaping);
+    put_keys(shaping, runner::shaping_keys(), *config.shaping, runner::resolved_config_lists);
     root.set("shaping", std::move(shaping), kResolved);
   }
   return root;

@@ -18,6 +18,10 @@ const KeyTable<Shaping>& key_table() {
           .at_most(0)
           .doc("training only: added to R^l at a violation, on top of the env's f_v weight "
                "(not in the paper)"),
+      KeySpec::real("acceleration_refund", &Shaping::acceleration_refund)
+          .at_least(0)
+          .doc("training only: plus this per m/s^2 of |acceleration|, each low-level step, a "
+               "refund of part of R_c's charge of 0.5 (not in the paper)"),
   };
   return table;
 }
@@ -33,10 +37,16 @@ double lateral_tracking_error(const MotionGuidance& guidance) {
   return std::abs(next.y);
 }
 
-double shaping_reward(const Shaping& shaping, const MotionGuidance* guidance, bool violation) {
-  double reward = violation ? shaping.violation : 0.0;
-  if (guidance != nullptr) reward -= shaping.guidance_tracking * lateral_tracking_error(*guidance);
-  return reward;
+bool resolved_config_lists(const std::string& name, const Settings& settings) {
+  return name != "acceleration_refund" || settings.values().at(name) != Value(0.0);
+}
+
+double shaping_reward(const Shaping& shaping, const ShapedStep& step) {
+  double reward = step.violation ? shaping.violation : 0.0;
+  if (step.guidance != nullptr) {
+    reward -= shaping.guidance_tracking * lateral_tracking_error(*step.guidance);
+  }
+  return reward + shaping.acceleration_refund * std::abs(step.acceleration);
 }
 
 }  // namespace mthrl::runner

@@ -9,6 +9,10 @@
 //   shaping:
 //     guidance_tracking: 0.2   # minus this per metre of lateral distance to the guidance path
 //     violation: -40           # added at a violation, on top of the env's f_v weight (-10)
+//     acceleration_refund: 0.4 # plus this per m/s^2 of |acceleration|: R_c charges 0.5
+#include <string>
+#include <vector>
+
 #include "mthrl/config/key_spec.hpp"
 #include "mthrl/config/settings.hpp"
 #include "mthrl/export.hpp"
@@ -27,8 +31,13 @@ struct Shaping {
   // the env's own weight of f_v: a learner with a short horizon finds braking dearer than a
   // collision at -10 (docs/results.md). r_h of such a segment stays runner.r_vio.
   double violation = 0;
+  // Plus this per m/s^2 of |acceleration| per low-level step [1/(m/s^2)]: a refund of part of
+  // R_c's acceleration charge (0.5 in Eq. 20, which prices a speed change of dv at 5 dv, beyond
+  // what a learner with the discount 0.95 earns back within its horizon: docs/results.md).
+  // Below R_c's weight the net charge stays a charge, so changing speed never pays by itself.
+  double acceleration_refund = 0;
 
-  bool any() const { return guidance_tracking != 0 || violation != 0; }
+  bool any() const { return guidance_tracking != 0 || violation != 0 || acceleration_refund != 0; }
 };
 
 // The declared keys of the shaping section.
@@ -37,16 +46,27 @@ MTHRL_API std::vector<KeySpec> shaping_keys();
 // The terms from a validated shaping section.
 MTHRL_API Shaping read_shaping(const Settings& settings);
 
+// Whether the resolved config (and so a sweep run's identity) lists the shaping key `name` of
+// `settings`: every key does, except a term added after runs were made with the section while it
+// is 0 (no term), so that those runs keep their identity: acceleration_refund.
+MTHRL_API bool resolved_config_lists(const std::string& name, const Settings& settings);
+
 // How far the ego is from its guidance's path, sideways [m]: the lateral coordinate of the first
 // path point ahead (an updated guidance holds no passed point, guidance.hpp), or of the target
 // when no point is left. The points' frame is the ego's, so this is the ego's offset from the path
 // a few metres ahead.
 MTHRL_API double lateral_tracking_error(const MotionGuidance& guidance);
 
+// What one low-level step did, as the shaping terms see it.
+struct ShapedStep {
+  const MotionGuidance* guidance = nullptr;  // null: a method without one
+  bool violation = false;
+  double acceleration = 0;  // the executed action's [m/s^2]
+};
+
 // The shaping terms of one low-level step: -guidance_tracking x lateral_tracking_error(*guidance)
-// where there is a guidance (null: a method without one), plus `violation` where the step
-// violated.
-MTHRL_API double shaping_reward(const Shaping& shaping, const MotionGuidance* guidance,
-                                bool violation);
+// where there is a guidance, plus `violation` where the step violated, plus
+// acceleration_refund x |acceleration|.
+MTHRL_API double shaping_reward(const Shaping& shaping, const ShapedStep& step);
 
 }  // namespace mthrl::runner
