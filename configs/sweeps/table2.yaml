@@ -4,7 +4,8 @@
 # method at seed k trains with runner.seed k. A method whose tuning (tuning.yaml, on validation
 # only) picked other settings than its own also runs as <method>_tuned, next to its faithful row;
 # MTHRL-HS also runs as mthrl_hs_shaped, the tuned config with the smallest change to the
-# paper's reward that shaping.yaml found (training only: TR stays the paper's score).
+# paper's reward that shaping.yaml found, and as mthrl_hs_refund, the shaped config with the
+# acceleration refund that refund.yaml picked (training only: TR stays the paper's score).
 #
 #   mthrl sweep configs/sweeps/table2.yaml --out results/table2     # local: one run per core
 #   mpirun -n 16 mthrl sweep configs/sweeps/table2.yaml    # Open MPI (docs/cluster.md)
@@ -12,6 +13,7 @@ configs:
   - ../mthrl_hs.yaml
   - ../mthrl_hs_tuned.yaml
   - ../mthrl_hs_shaped.yaml
+  - ../mthrl_hs_refund.yaml
   - ../mthrl_h.yaml
   - ../rl_pta.yaml
   - ../skill_critic.yaml
