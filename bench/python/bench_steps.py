@@ -32,11 +32,10 @@ def timed(step, seconds):
             return calls, elapsed
 
 
-def bench_single(config, seconds):
-    env = mthrl_highway.HighwayEnv(config)
+def single_env_rate(env, actions, seconds):
+    """Steps per second of one Gymnasium-style env cycling through `actions` (1024 rows),
+    starting the next seed's episode whenever one ends."""
     env.reset(seed=0)
-    actions = np.random.default_rng(0).uniform(
-        env.action_space.low, env.action_space.high, size=(1024, 2)) * 0.2
     state = {"k": 0, "seed": 0}
 
     def step():
@@ -48,6 +47,13 @@ def bench_single(config, seconds):
 
     calls, elapsed = timed(step, seconds)
     return calls / elapsed
+
+
+def bench_single(config, seconds):
+    env = mthrl_highway.HighwayEnv(config)
+    actions = np.random.default_rng(0).uniform(
+        env.action_space.low, env.action_space.high, size=(1024, 2)) * 0.2
+    return single_env_rate(env, actions, seconds)
 
 
 def bench_vector(config, num_envs, seconds):
@@ -71,19 +77,8 @@ def bench_highway_env(seconds):
     import highway_env  # noqa: F401  (registers highway-fast-v0)
     env = gymnasium.make("highway-fast-v0", config={"action": {"type": "ContinuousAction"},
                                                     "observation": {"type": "Kinematics"}})
-    env.reset(seed=0)
     actions = np.random.default_rng(0).uniform(-1, 1, size=(1024, 2)).astype(np.float32) * 0.2
-    state = {"k": 0, "seed": 0}
-
-    def step():
-        _, _, terminated, truncated, _ = env.step(actions[state["k"] & 1023])
-        state["k"] += 1
-        if terminated or truncated:
-            state["seed"] += 1
-            env.reset(seed=state["seed"])
-
-    calls, elapsed = timed(step, seconds)
-    return calls / elapsed
+    return single_env_rate(env, actions, seconds)
 
 
 def main():
