@@ -48,10 +48,7 @@ void HighwayEnvironment::reset(std::uint64_t seed) {
 
 void HighwayEnvironment::reset_to(std::vector<Vehicle> vehicles) {
   if (vehicles.empty()) throw std::invalid_argument("highway: reset_to needs at least the ego");
-  Vehicle& ego = vehicles.front();
-  ego.has_target_speed = config_.ego.has_target_speed;
-  ego.target_speed = config_.ego.target_speed;
-  ego.clip_persists = config_.ego.clip_persists;
+  config_.ego.apply_to(vehicles.front());
   start(std::move(vehicles));
 }
 

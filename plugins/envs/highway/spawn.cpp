@@ -23,9 +23,7 @@ Vehicle make_ego(const Road& road, int lane, double s, double speed, const EgoMo
   v.heading = road.lane(lane).heading();
   v.speed = speed;
   place_vehicle(road, &v);
-  v.has_target_speed = model.has_target_speed;
-  v.target_speed = model.target_speed;
-  v.clip_persists = model.clip_persists;
+  model.apply_to(v);
   return v;
 }
 

@@ -48,6 +48,13 @@ struct EgoModel {
   bool has_target_speed = false;  // parity: no target speed (IDM for the ego uses 0)
   double target_speed = 18.0;     // used by other vehicles' MOBIL when has_target_speed
   bool clip_persists = true;      // parity: the speed clip edits the held command
+
+  // Gives `ego` this model's fields (a spawned ego, or one read from a highway-env init CSV).
+  void apply_to(Vehicle& ego) const {
+    ego.has_target_speed = has_target_speed;
+    ego.target_speed = target_speed;
+    ego.clip_persists = clip_persists;
+  }
 };
 
 // The ego (index 0, a plain vehicle) followed by IDM vehicles, lanes and directions set.
