@@ -109,11 +109,14 @@ std::string joint_script(const std::vector<MethodRuns>& methods, const Shown& sh
   return s + "unset multiplot\n";
 }
 
+// "C" for TTC-C, "T" for TTC-T: the end of a box's label.
+const char* letter(Ttc which) { return which == Ttc::kCurrent ? "C" : "T"; }
+
 // Fig. 6's boxplots, two per method (TTC-C, TTC-T), from the rows of `stem`_k.dat;
-// label(k, "C" or "T") names method k's boxes.
+// label(k, which) names method k's box of that TTC.
 std::string ttc_script(const Shown& shown, const fs::path& dir, const std::string& stem,
                        const std::string& title,
-                       const std::function<std::string(std::size_t, const char*)>& label) {
+                       const std::function<std::string(std::size_t, Ttc)>& label) {
   std::string s = header(std::max(500, 160 * static_cast<int>(shown.size()) + 200), 450);
   s += fmt::format(
       "set title {}\nset style fill solid 0.3\nset boxwidth 0.8\n"
@@ -121,8 +124,8 @@ std::string ttc_script(const Shown& shown, const fs::path& dir, const std::strin
       quoted(title));
   s += fmt::format("set xrange [0:{}]\nset xtics (", 3 * shown.size());
   for (std::size_t i = 0; i < shown.size(); ++i) {
-    s += fmt::format("{}{} {}, {} {}", i == 0 ? "" : ", ", quoted(label(shown[i], "C")), 3 * i + 1,
-                     quoted(label(shown[i], "T")), 3 * i + 2);
+    s += fmt::format("{}{} {}, {} {}", i == 0 ? "" : ", ", quoted(label(shown[i], Ttc::kCurrent)),
+                     3 * i + 1, quoted(label(shown[i], Ttc::kTarget)), 3 * i + 2);
   }
   // Rows "k whisker_low q1 median q3 whisker_high": the box at x = 3 method + k + 1, then its
   // median as a flat candlestick.
@@ -213,8 +216,8 @@ int plot_verb(const PlotArgs& args) {
                             "CDD and steering in the test episodes", Joint::kSteeringCdd, "CDD [m]",
                             "steering [rad]"),
                out, data_dir));
-    const auto name = [&](std::size_t k, const char* ttc) {
-      return fmt::format("{} {}", methods[k].method, ttc);
+    const auto name = [&](std::size_t k, Ttc which) {
+      return fmt::format("{} {}", methods[k].method, letter(which));
     };
     add(render("fig6_ttc",
                ttc_script(tested, data_dir, "ttc",
@@ -224,10 +227,10 @@ int plot_verb(const PlotArgs& args) {
                out, data_dir));
   }
   if (!closing.empty()) {
-    const auto name_and_share = [&](std::size_t k, const char* ttc) {
+    const auto name_and_share = [&](std::size_t k, Ttc which) {
       // %% is gnuplot's: a tic label is a format.
-      return fmt::format("{} {} {:.1f}%%", methods[k].method, ttc,
-                         closing_share[k][ttc[0] == 'C' ? 0 : 1]);
+      return fmt::format("{} {} {:.1f}%%", methods[k].method, letter(which),
+                         closing_share[k][static_cast<std::size_t>(which)]);
     };
     add(render("fig6_ttc_closing",
                ttc_script(closing, data_dir, "ttc_closing",

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 
 #include "mthrl/io/atomic_file.hpp"
@@ -40,7 +41,7 @@ double ttc_value(int bin) {
 }
 
 // The representative value of the bin that holds the k-th smallest (0-based) of the counts.
-int bin_of_rank(const std::vector<std::int64_t>& counts, std::int64_t k) {
+int bin_of_rank(std::span<const std::int64_t> counts, std::int64_t k) {
   std::int64_t seen = 0;
   for (std::size_t b = 0; b < counts.size(); ++b) {
     seen += counts[b];
@@ -49,8 +50,8 @@ int bin_of_rank(const std::vector<std::int64_t>& counts, std::int64_t k) {
   return static_cast<int>(counts.size()) - 1;
 }
 
-// The box of `n` TTCs counted on the TTC bins.
-TtcBox box_of(const std::vector<std::int64_t>& counts, std::int64_t n) {
+// The box of the `n` TTCs counted on `counts`, the first of the TTC bins.
+TtcBox box_of(std::span<const std::int64_t> counts, std::int64_t n) {
   const auto quantile = [&](double p) {
     return ttc_value(bin_of_rank(counts, static_cast<std::int64_t>(p * (n - 1) + 0.5)));
   };
@@ -166,11 +167,10 @@ TtcBox StepDistributions::box(Ttc which) const {
 }
 
 std::optional<TtcBox> StepDistributions::box_below_cap(Ttc which) const {
-  std::vector<std::int64_t> counts = ttc_[static_cast<std::size_t>(which)];
+  const std::vector<std::int64_t>& counts = ttc_[static_cast<std::size_t>(which)];
   const std::int64_t below = steps_ - counts.back();
   if (below == 0) return std::nullopt;
-  counts.back() = 0;
-  return box_of(counts, below);
+  return box_of(std::span(counts).first(kTtcBins), below);  // every bin but the cap's
 }
 
 double StepDistributions::percent_below_cap(Ttc which) const {
