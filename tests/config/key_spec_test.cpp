@@ -29,6 +29,14 @@ TEST(KeySpec, ChecksBoundsInclusiveAndExclusive) {
   EXPECT_EQ(below.check(Value(1.0)), "must be < 1, got 1");
 }
 
+TEST(KeySpec, OmissionAtTheDefaultIsKeptByPrefixAndNewDefault) {
+  // A key included under a prefix, or bound to a struct's default, stays omitted at it.
+  EXPECT_FALSE(KeySpec::real("a", 0).is_omitted_at_default());
+  const KeySpec spec = KeySpec::real("a", 0).omitted_at_default();
+  EXPECT_TRUE(spec.prefixed("p").is_omitted_at_default());
+  EXPECT_TRUE(spec.with_default(Value(0.5)).is_omitted_at_default());
+}
+
 TEST(KeySpec, ADefaultOutsideTheChoicesIsAProgrammingError) {
   EXPECT_THROW(KeySpec::choice("m", "z", {"x", "y"}), std::logic_error);
 }

@@ -47,9 +47,10 @@ TEST_F(ResolvedTest, HasAShapingSectionOnlyWhereTheConfigHasOne) {
   EXPECT_EQ(validate(out).shaping->values(), config.shaping->values());
 }
 
-TEST_F(ResolvedTest, TheAccelerationRefundIsListedOnlyWhereItIsATerm) {
-  // Added after runs were made with the section: at 0 it leaves their resolved configs, and so
-  // their sweep identities, as they were.
+TEST_F(ResolvedTest, AKeyOmittedAtItsDefaultIsListedOnlyAwayFromIt) {
+  // The acceleration refund was added after runs were made with the section and is declared
+  // omitted at its default: at 0 it leaves their resolved configs, and so their sweep
+  // identities, as they were.
   const std::string head = "high: {plugin: fixture}\nshaping: {guidance_tracking: 1";
   const ConfigNode without = resolved_config(validate(write("c.yaml", head + "}\n")), registry_);
   EXPECT_EQ(without.find("shaping")->find("acceleration_refund"), nullptr);

@@ -133,6 +133,10 @@ KeySpec& KeySpec::doc(std::string text) {
   doc_ = std::move(text);
   return *this;
 }
+KeySpec& KeySpec::omitted_at_default() {
+  omitted_at_default_ = true;
+  return *this;
+}
 
 std::string join_key(const std::string& prefix, const std::string& name) {
   return prefix.empty() ? name : prefix + "." + name;

@@ -37,12 +37,12 @@ void put(ConfigNode& section, const std::string& name, ConfigNode value) {
   node->set(name.substr(start), std::move(value), kResolved);
 }
 
-// The keys of one section that `listed` admits (default: all), in declaration order.
-void put_keys(ConfigNode& node, const std::vector<KeySpec>& keys, const Settings& settings,
-              bool (*listed)(const std::string&, const Settings&) = nullptr) {
+// The keys of one section in declaration order, but for those omitted at their default.
+void put_keys(ConfigNode& node, const std::vector<KeySpec>& keys, const Settings& settings) {
   for (const auto& key : keys) {
-    if (listed != nullptr && !listed(key.name(), settings)) continue;
-    put(node, key.name(), value_node(key, settings.values().at(key.name())));
+    const Value& value = settings.values().at(key.name());
+    if (key.is_omitted_at_default() && value == key.default_value()) continue;
+    put(node, key.name(), value_node(key, value));
   }
 }
 
@@ -63,7 +63,7 @@ ConfigNode resolved_config(const ExperimentConfig& config, const Registry& regis
   // Only where the config has one: a config without shaping resolves as before it existed.
   if (config.shaping) {
     ConfigNode shaping = ConfigNode::map(kResolved);
-    put_keys(shaping, runner::shaping_keys(), *config.shaping, runner::resolved_config_lists);
+    put_keys(shaping, runner::shaping_keys(), *config.shaping);
     root.set("shaping", std::move(shaping), kResolved);
   }
   return root;

@@ -21,7 +21,8 @@ const KeyTable<Shaping>& key_table() {
       KeySpec::real("acceleration_refund", &Shaping::acceleration_refund)
           .at_least(0)
           .doc("training only: plus this per m/s^2 of |acceleration|, each low-level step, a "
-               "refund of part of R_c's charge of 0.5 (not in the paper)"),
+               "refund of part of R_c's charge of 0.5 (not in the paper)")
+          .omitted_at_default(),
   };
   return table;
 }
@@ -35,10 +36,6 @@ Shaping read_shaping(const Settings& settings) { return key_table().read(setting
 double lateral_tracking_error(const MotionGuidance& guidance) {
   const PathPoint& next = guidance.points.empty() ? guidance.target : guidance.points.front();
   return std::abs(next.y);
-}
-
-bool resolved_config_lists(const std::string& name, const Settings& settings) {
-  return name != "acceleration_refund" || settings.values().at(name) != Value(0.0);
 }
 
 double shaping_reward(const Shaping& shaping, const ShapedStep& step) {

@@ -108,6 +108,10 @@ class MTHRL_API KeySpec {
   // Required list length (for lists); 0 means any non-empty length.
   KeySpec& length(std::size_t n);
   KeySpec& doc(std::string text);
+  // The resolved config (and so a sweep run's identity, sweep.hpp) leaves this key out while it
+  // holds its default. For a key added after runs were recorded: at its default it changes
+  // nothing, and those runs keep their identities.
+  KeySpec& omitted_at_default();
 
   const std::string& name() const { return name_; }
   KeyType type() const { return type_; }
@@ -117,6 +121,7 @@ class MTHRL_API KeySpec {
   const std::vector<std::string>& choices() const { return choices_; }
   std::size_t required_length() const { return length_; }
   const std::string& documentation() const { return doc_; }
+  bool is_omitted_at_default() const { return omitted_at_default_; }
 
   // This key named join_key(prefix, name()).
   KeySpec prefixed(const std::string& prefix) const;
@@ -143,6 +148,7 @@ class MTHRL_API KeySpec {
   std::vector<std::string> choices_;
   std::size_t length_ = 0;
   std::string doc_;
+  bool omitted_at_default_ = false;
 };
 
 }  // namespace mthrl

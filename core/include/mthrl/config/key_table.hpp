@@ -95,6 +95,10 @@ class BoundKey {
     spec_.doc(std::move(text));
     return *this;
   }
+  BoundKey& omitted_at_default() {
+    spec_.omitted_at_default();
+    return *this;
+  }
 
   const std::string& name() const { return spec_.name(); }
   // The declaration with the value `defaults` holds as its default.

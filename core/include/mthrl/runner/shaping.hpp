@@ -46,11 +46,6 @@ MTHRL_API std::vector<KeySpec> shaping_keys();
 // The terms from a validated shaping section.
 MTHRL_API Shaping read_shaping(const Settings& settings);
 
-// Whether the resolved config (and so a sweep run's identity) lists the shaping key `name` of
-// `settings`: every key does, except a term added after runs were made with the section while it
-// is 0 (no term), so that those runs keep their identity: acceleration_refund.
-MTHRL_API bool resolved_config_lists(const std::string& name, const Settings& settings);
-
 // How far the ego is from its guidance's path, sideways [m]: the lateral coordinate of the first
 // path point ahead (an updated guidance holds no passed point, guidance.hpp), or of the target
 // when no point is left. The points' frame is the ego's, so this is the ego's offset from the path
