@@ -337,11 +337,14 @@ struct ShapingProbe {
   bool ended_early = false;  // before the env's 10 s: by a violation (there is no safety module)
 };
 
-ShapingProbe shaping_probe(const Shaping& shaping) {
+// One greedy episode's shaping terms, after `trained` training episodes.
+ShapingProbe shaping_probe(const Shaping& shaping, int trained = 0) {
   Fixture f;
   RunnerOptions options{.seed = 4, .n_max = kNMax};
   options.shaping = shaping;
   Runner runner(f.hierarchy(), options);
+  for (int k = 0; k < trained; ++k)
+    runner.run_episode(Runner::training_seed(4, k), ActMode::kExplore);
   ShapingProbe probe;
   runner.set_step_sink([&](const metrics::StepSample& s) {
     probe.added.push_back(s.training_reward - s.scoring_reward);
@@ -384,6 +387,22 @@ TEST(Runner, TheAccelerationRefundIsInTheTrainingRewardOnly) {
     total += p.added[i];
   }
   EXPECT_GT(total, 0.0);  // the untrained low level accelerates somewhere
+}
+
+TEST(Runner, TheRefundFadesWithTheTrainingEpisodesBegun) {
+  // After 1 of a 4-episode fade, a greedy episode earns 3/4 of the refund; after 4, none.
+  const ShapingProbe part =
+      shaping_probe({.acceleration_refund = 0.3, .acceleration_refund_fade = 4}, 1);
+  ASSERT_FALSE(part.added.empty());
+  double total = 0;
+  for (std::size_t i = 0; i < part.added.size(); ++i) {
+    EXPECT_NEAR(part.added[i], 0.225 * std::abs(part.accelerations[i]), 1e-12) << "step " << i;
+    total += part.added[i];
+  }
+  EXPECT_GT(total, 0.0);
+  const ShapingProbe spent =
+      shaping_probe({.acceleration_refund = 0.3, .acceleration_refund_fade = 4}, 4);
+  for (double d : spent.added) EXPECT_EQ(d, 0.0);
 }
 
 TEST(Runner, TheSameSeedGivesTheSameRun) {

@@ -375,10 +375,11 @@ bool Runner::low_step(ActMode mode) {
   // The training-only terms of the shaping section; skipped at 0, so the paper's reward is
   // bit for bit what it was.
   if (options_.shaping.any()) {
-    reward += shaping_reward(options_.shaping,
-                             {.guidance = hierarchy_.guidance ? &guidance_ : nullptr,
-                              .violation = violation,
-                              .acceleration = low_out_.continuous[acceleration_index_]});
+    reward +=
+        shaping_reward(options_.shaping, {.guidance = hierarchy_.guidance ? &guidance_ : nullptr,
+                                          .violation = violation,
+                                          .acceleration = low_out_.continuous[acceleration_index_],
+                                          .training_episode = training_episodes_});
   }
   segment_reward_ += reward;
   const bool beta = segment_ends({.violation = violation,

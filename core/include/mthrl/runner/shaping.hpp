@@ -10,6 +10,8 @@
 //     guidance_tracking: 0.2   # minus this per metre of lateral distance to the guidance path
 //     violation: -40           # added at a violation, on top of the env's f_v weight (-10)
 //     acceleration_refund: 0.4 # plus this per m/s^2 of |acceleration|: R_c charges 0.5
+//     acceleration_refund_fade: 4000  # the refund falls linearly to 0 over these episodes
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,10 @@ struct Shaping {
   // what a learner with the discount 0.95 earns back within its horizon: docs/results.md).
   // Below R_c's weight the net charge stays a charge, so changing speed never pays by itself.
   double acceleration_refund = 0;
+  // Training episodes over which the refund falls linearly to 0: training episode k (from 1)
+  // earns acceleration_refund x max(0, 1 - k / acceleration_refund_fade). 0: it never falls.
+  // A refund that teaches braking early need not keep paying for it once the policy brakes.
+  std::int64_t acceleration_refund_fade = 0;
 
   bool any() const { return guidance_tracking != 0 || violation != 0 || acceleration_refund != 0; }
 };
@@ -57,11 +63,17 @@ struct ShapedStep {
   const MotionGuidance* guidance = nullptr;  // null: a method without one
   bool violation = false;
   double acceleration = 0;  // the executed action's [m/s^2]
+  // Training episodes begun, this one included (an evaluation episode: those before it).
+  std::int64_t training_episode = 0;
 };
+
+// The refund per m/s^2 in training episode `training_episode` (from 1): acceleration_refund,
+// faded by acceleration_refund_fade.
+MTHRL_API double acceleration_refund_in(const Shaping& shaping, std::int64_t training_episode);
 
 // The shaping terms of one low-level step: -guidance_tracking x lateral_tracking_error(*guidance)
 // where there is a guidance, plus `violation` where the step violated, plus
-// acceleration_refund x |acceleration|.
+// acceleration_refund_in(shaping, training_episode) x |acceleration|.
 MTHRL_API double shaping_reward(const Shaping& shaping, const ShapedStep& step);
 
 }  // namespace mthrl::runner
