@@ -1,5 +1,5 @@
-// `mthrl eval RUN_DIR|CONFIG [--episodes 100] [--env NAME] [--set KEY=VALUE]... [--out DIR]
-// [--seed-base N] [--record N]`:
+// `mthrl eval RUN_DIR|CONFIG [--episodes 100] [--model final|best] [--env NAME]
+// [--set KEY=VALUE]... [--out DIR] [--seed-base N] [--record N]`:
 // the paper's test protocol. Greedy episodes of at most 100 s at V/C 0.3 on the fixed block of
 // test seeds base, base + 1, ... (Runner::test_seed), never seen in training or validation; a
 // Markdown table laid out like Table II on stdout; episodes.csv, steps.csv, distributions.csv
@@ -8,7 +8,9 @@
 // DIR/traces/episode_<k>.json.
 // `--env NAME` replaces the env section with that env plugin's defaults before the --set apply
 // (a policy trained on highway evaluated on highD replay: --env highd --set env.path=DIR), and
-// the default output directory becomes RUN_DIR/test-NAME. A config is evaluated as it is, so only
+// the default output directory becomes RUN_DIR/test-NAME. `--model best` tests the best-validated
+// policy, RUN_DIR/model-best (runner/training.hpp), into RUN_DIR/test-best (test-best-NAME with
+// --env) instead of the final one, RUN_DIR/model. A config is evaluated as it is, so only
 // one whose policies learn nothing (IDM + Stanley) makes sense without a run directory.
 
 #include <fmt/format.h>
@@ -30,7 +32,8 @@ struct EvalArgs {
   std::string target;
   int episodes = 100;
   std::vector<std::string> overrides;
-  std::string env;  // replaces the env section when set
+  std::string model = "final";  // or "best": RUN_DIR/model-best
+  std::string env;              // replaces the env section when set
   std::string out;
   std::uint64_t seed_base = 0;
   int record = 0;
@@ -64,10 +67,21 @@ int eval_verb(const Registry& registry, const EvalArgs& args) {
   if (!args.env.empty()) {
     overrides.insert(overrides.begin(), fmt::format("env={{plugin: {}}}", args.env));
   }
+  const bool best = args.model == "best";
+  if (best && !run_dir) {
+    throw std::invalid_argument("--model best: evaluate a run directory, not a config");
+  }
+  const std::filesystem::path model = target / (best ? "model-best" : "model");
+  if (best && !std::filesystem::is_directory(model)) {
+    throw std::invalid_argument(fmt::format(
+        "{}: no best-validated model (the run has validated nothing yet, or was trained by an "
+        "mthrl without model-best)",
+        model.string()));
+  }
   PreparedRun run = prepare_run(registry, config, protocol_overrides(registry, config, overrides));
   if (run_dir) {
     try {
-      run.runner->load_model(target / "model");
+      run.runner->load_model(model);
     } catch (const std::runtime_error& e) {
       throw std::invalid_argument(e.what());  // a missing or mismatched model is bad input
     }
@@ -81,7 +95,8 @@ int eval_verb(const Registry& registry, const EvalArgs& args) {
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < args.episodes; ++k)
     seeds.push_back(runner::Runner::test_seed(args.seed_base, k));
-  const std::string test_dir = args.env.empty() ? "test" : "test-" + args.env;
+  const std::string test_dir =
+      std::string(best ? "test-best" : "test") + (args.env.empty() ? "" : "-" + args.env);
   const std::filesystem::path out = !args.out.empty()
                                         ? std::filesystem::path(args.out)
                                         : (run_dir ? target : default_run_dir(target)) / test_dir;
@@ -129,12 +144,16 @@ Handler add_eval_verb(CLI::App& app, HostContext& context) {
   verb->add_option("TARGET", args->target, "A run directory of `mthrl train`, or a config")
       ->required();
   verb->add_option("--episodes", args->episodes, "Test episodes (default 100)");
+  verb->add_option("--model", args->model,
+                   "final (default): RUN_DIR/model; best: the best-validated RUN_DIR/model-best")
+      ->check(CLI::IsMember({"final", "best"}));
   verb->add_option("--env", args->env,
                    "Evaluate on this env plugin, with its defaults (then --set), e.g. highd")
       ->type_name("NAME");
   verb->add_option("--set", args->overrides, "Override a key (repeatable)")->type_name("KEY=VALUE");
   verb->add_option("--out", args->out,
-                   "Output directory (default RUN_DIR/test, or RUN_DIR/test-NAME with --env)")
+                   "Output directory (default RUN_DIR/test, test-best with --model best, "
+                   "then -NAME with --env)")
       ->type_name("DIR");
   verb->add_option("--seed-base", args->seed_base,
                    "First test seed (default 0): move the block for a check on unseen seeds")

@@ -1,8 +1,8 @@
 // `mthrl train --resume`: a run killed at any point (between checkpoints, halfway through writing
 // one, from outside at an arbitrary moment), stopped by SIGTERM, or with its newest checkpoint
 // corrupt, ends after resuming with the progress.csv, eval.csv (wall_s aside) and model files of
-// an uninterrupted run, byte for byte. A diverging learner stops the run and keeps the last good
-// checkpoint.
+// an uninterrupted run, byte for byte, model-best/ included. A diverging learner stops the run and
+// keeps the last good checkpoint.
 
 #include <fcntl.h>
 #include <gmock/gmock.h>
@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <sstream>
 #include <thread>
 
 #include "support/host_run.hpp"
@@ -49,6 +50,15 @@ std::vector<std::string> train_args(const fs::path& dir, std::int64_t episodes =
   return args;
 }
 
+// train_args at seed 1, whose validations improve at episodes 4, 6, 8 and 10: model-best/ is
+// replaced four times, and is not the final model.
+std::vector<std::string> improving_args(const fs::path& dir, std::int64_t checkpoint_every = 3) {
+  std::vector<std::string> args = train_args(dir);
+  args.insert(args.end(), {"--set", "runner.seed=1", "--set",
+                           fmt::format("runner.checkpoint_every={}", checkpoint_every)});
+  return args;
+}
+
 // `mthrl ARGS...` with MTHRL_TEST_CRASH=<point> (core/src/runner/crash_point.hpp).
 HostRun run_crashing_at(const std::string& point, const std::vector<std::string>& args) {
   return run_host(args, {"env", "MTHRL_TEST_CRASH=" + point});
@@ -72,13 +82,18 @@ std::string without_column(const std::string& csv, std::size_t column) {
 
 // What a resumed run must reproduce byte for byte.
 struct RunOutput {
-  std::string progress, eval, high, low;
+  std::string progress, eval, high, low, best_high, best_low, best_validation;
   bool operator==(const RunOutput&) const = default;
 };
 
 RunOutput output(const fs::path& dir) {
-  return {without_column(read(dir / "progress.csv"), 3), without_column(read(dir / "eval.csv"), 2),
-          read(dir / "model" / "high.state"), read(dir / "model" / "low.state")};
+  return {without_column(read(dir / "progress.csv"), 3),
+          without_column(read(dir / "eval.csv"), 2),
+          read(dir / "model" / "high.state"),
+          read(dir / "model" / "low.state"),
+          read(dir / "model-best" / "high.state"),
+          read(dir / "model-best" / "low.state"),
+          read(dir / "model-best" / "validation.yaml")};
 }
 
 // The uninterrupted run, trained once per test process (ctest runs each test in its own).
@@ -105,6 +120,52 @@ TEST_F(Resume, TheReferenceRunTrainsBothLevelsAndInterleavesCheckpointsAndValida
   // Both levels have trained: their update columns are there.
   EXPECT_THAT(lines(reference().progress)[0], HasSubstr("low.critic_loss"));
   EXPECT_THAT(lines(reference().progress)[0], HasSubstr("high.critic_loss"));
+}
+
+TEST_F(Resume, ModelBestHoldsTheModelOfTheValidationWithTheHighestTR) {
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  ASSERT_EQ(run_host(improving_args(dir, 1)).status, 0);  // model/ after every episode
+  // The first of the highest mean TRs in eval.csv (episode, episodes, wall_s, TR, ...).
+  std::int64_t best = 0;
+  std::string best_tr;
+  double highest = 0;
+  const std::vector<std::string> rows = lines(read(dir / "eval.csv"));
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    std::vector<std::string> cells;
+    std::stringstream row(rows[r]);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (best == 0 || std::stod(cells[3]) > highest) {
+      best = std::stoll(cells[0]);
+      best_tr = cells[3];
+      highest = std::stod(best_tr);
+    }
+  }
+  ASSERT_GT(best, 2);   // replaced at least once
+  ASSERT_LT(best, 12);  // not the final model: the test tells the two apart
+  EXPECT_EQ(read(dir / "model-best" / "validation.yaml"),
+            fmt::format("episode: {}\nTR: {}\n", best, best_tr));
+  // The same run killed before its first step past the best validation: model/ is then the
+  // model that validation ran.
+  const fs::path cut = testing::scratch_dir("cut") / "run";
+  EXPECT_EQ(run_crashing_at(fmt::format("episode:{}", best + 1), improving_args(cut, 1)).status,
+            128 + SIGKILL);
+  EXPECT_EQ(read(cut / "model" / "high.state"), read(dir / "model-best" / "high.state"));
+  EXPECT_EQ(read(cut / "model" / "low.state"), read(dir / "model-best" / "low.state"));
+  EXPECT_NE(read(dir / "model" / "low.state"), read(dir / "model-best" / "low.state"));
+}
+
+TEST_F(Resume, AKillInTheSwapOfModelBestLosesNothing) {
+  const fs::path whole = testing::scratch_dir("whole") / "run";
+  ASSERT_EQ(run_host(improving_args(whole)).status, 0);
+  const fs::path dir = testing::scratch_dir("run") / "run";
+  // Killed in the third replacement, after the checkpoint of episode 6.
+  EXPECT_EQ(run_crashing_at("best-model:8", improving_args(dir)).status, 128 + SIGKILL);
+  EXPECT_FALSE(fs::exists(dir / "model-best"));  // the old one gone, the new one beside it
+  EXPECT_TRUE(fs::exists(dir / "model-best.new" / "validation.yaml"));
+  const HostRun resumed = resume(dir);
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_FALSE(fs::exists(dir / "model-best.new"));
+  EXPECT_EQ(output(dir), output(whole));
 }
 
 TEST_F(Resume, AfterKillsBetweenCheckpointsTheRunIsBitIdentical) {

@@ -171,6 +171,26 @@ TEST(Eval, RefusesAModelThatDoesNotFitTheConfig) {
       "low.state: does not fit this config's policy", out);
 }
 
+TEST(Eval, ModelBestTestsTheBestValidatedPolicyIntoTestBest) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const std::filesystem::path dir = testing::scratch_dir("run") / "run";
+  ASSERT_EQ(train("mthrl_h", dir).status, 0);
+  ASSERT_TRUE(std::filesystem::exists(dir / "model-best" / "validation.yaml"));
+  const HostRun eval = run_host(
+      {"eval", dir.string(), "--model", "best", "--episodes", "2", "--set", "env.duration=20"});
+  ASSERT_EQ(eval.status, 0) << eval.err;
+  EXPECT_EQ(lines(read(dir / "test-best" / "episodes.csv")).size(), 3u);
+  EXPECT_FALSE(std::filesystem::exists(dir / "test"));
+  // A run without one (trained by an older mthrl) is refused with the reason, as is a config.
+  std::filesystem::remove_all(dir / "model-best");
+  const std::filesystem::path out = testing::scratch_dir("test") / "out";
+  expect_refused(run_host({"eval", dir.string(), "--model", "best", "--out", out.string()}),
+                 "model-best: no best-validated model", out);
+  expect_refused(
+      run_host({"eval", shipped_config("idm_stanley"), "--model", "best", "--out", out.string()}),
+      "--model best: evaluate a run directory", out);
+}
+
 TEST(Train, AConfigErrorWritesNothing) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const std::filesystem::path dir = testing::scratch_dir("run") / "run";

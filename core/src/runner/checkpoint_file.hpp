@@ -18,7 +18,7 @@ namespace mthrl::runner {
 // The first part: the format, the position, the config's fingerprint. Staged here so that a
 // load assigns them only once they all fit.
 struct CheckpointHeader {
-  static constexpr std::int64_t kFormat = 1;
+  static constexpr std::int64_t kFormat = 2;  // 2: the best validation
   TrainingPosition at;
   std::uint64_t config_hash = 0;
 
@@ -30,6 +30,8 @@ struct CheckpointHeader {
     v.real("wall_s", at.wall_s);
     v.integer("progress_rows", at.progress_rows);
     v.integer("eval_rows", at.eval_rows);
+    v.integer("best_episode", at.best_episode);
+    v.real("best_tr", at.best_tr);
   }
 };
 

@@ -4,6 +4,8 @@
 // reaching that point, as a power cut or the OOM killer would. The points are
 //   episode:<n>      after episode n's row of progress.csv, before anything else of it is written
 //   checkpoint:<n>   halfway through writing the temporary file of ckpt-<n>.state
+//   best-model:<n>   in the swap of model-best/ after validation n: the old one removed, the new
+//                    one not yet in its place
 // and one more, which sends SIGTERM instead (the handler of `mthrl train` then stops the run):
 //   sigterm:<n>      after episode n's row of progress.csv
 // Without the variable (always, outside the tests) it costs one getenv per call.

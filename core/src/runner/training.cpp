@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "crash_point.hpp"
+#include "mthrl/io/atomic_file.hpp"
 #include "mthrl/metrics/episode_log.hpp"
 #include "mthrl/runner/checkpoint.hpp"
 #include "progress_log.hpp"
@@ -19,6 +20,20 @@ std::string mean_values(const metrics::SummaryStats& stats) {
   std::vector<double> means;
   for (metrics::Metric m : metrics::kEpisodeColumns) means.push_back(stats[m].mean);
   return fmt::format("{}", fmt::join(means, ","));
+}
+
+// RUN_DIR/model-best/ for the validation after `episode` with mean TR `tr`: written beside it in
+// full, then swapped in, so that it never holds the two levels of different validations.
+void save_best_model(const Runner& runner, const std::filesystem::path& run_dir,
+                     std::int64_t episode, double tr) {
+  const std::filesystem::path best = run_dir / "model-best", next = run_dir / "model-best.new";
+  std::filesystem::remove_all(next);
+  runner.save_model(next);
+  write_file_atomically(next / "validation.yaml",
+                        fmt::format("episode: {}\nTR: {}\n", episode, tr));
+  std::filesystem::remove_all(best);
+  if (crash_requested(fmt::format("best-model:{}", episode))) crash_now();
+  std::filesystem::rename(next, best);
 }
 
 }  // namespace
@@ -77,6 +92,12 @@ TrainingOutcome train(Runner& runner, const std::filesystem::path& run_dir,
       summaries.push_back(runner.run_episode(seed, ActMode::kGreedy).metrics);
     }
     const metrics::SummaryStats stats = metrics::summarize(summaries);
+    const double tr = stats[metrics::Metric::kTR].mean;
+    if (at.best_episode == 0 || tr > at.best_tr) {
+      save_best_model(runner, run_dir, done, tr);
+      at.best_episode = done;
+      at.best_tr = tr;
+    }
     validation.add(
         fmt::format("{},{},{:.3f},{}", done, summaries.size(), wall(), mean_values(stats)), {});
     ++at.eval_rows;

@@ -9,6 +9,11 @@
 //                          wall_s, and the mean of every metric over the validation episodes
 //   RUN_DIR/model/         the policies' learned state (Runner::save_model), written every
 //                          runner.checkpoint_every episodes and at the end
+//   RUN_DIR/model-best/    the policies' state after the validation with the highest mean TR so
+//                          far (the earliest of equal ones), and validation.yaml with its
+//                          episode and TR: the model a test of the best-validated policy loads
+//                          (`mthrl eval --model best`). Replaced whole: a crash leaves the old
+//                          or the new one, and a resume writes it again
 //   RUN_DIR/checkpoints/   ckpt-<episode>.state (runner/checkpoint.hpp): everything a resume
 //                          needs, every runner.checkpoint_every episodes and on a stop request;
 //                          the two newest are kept

@@ -13,6 +13,10 @@ struct TrainingPosition {
   double wall_s = 0;               // training wall time so far
   std::int64_t progress_rows = 0;  // rows of progress.csv written (one per episode)
   std::int64_t eval_rows = 0;      // rows of eval.csv written
+  // The validation with the highest mean TR so far, whose model model-best/ holds
+  // (runner/training.hpp); episode 0: no validation yet.
+  std::int64_t best_episode = 0;
+  double best_tr = 0;
 };
 
 }  // namespace mthrl::runner
