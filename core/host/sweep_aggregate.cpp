@@ -106,7 +106,7 @@ std::optional<LateValidation> late_validation(const std::filesystem::path& eval_
 
 namespace {
 
-// The complete runs' results in one test directory of theirs ("test", or "test-<env>").
+// The complete runs' results in one test directory of theirs (TestKind::dir()).
 struct Collected {
   std::vector<MethodRuns> methods;
   std::set<std::string> builds;
@@ -179,19 +179,28 @@ std::string missing_runs(const Collected& c) {
   return c.missing.empty() ? "" : fmt::format("\nMissing runs:\n{}\n", fmt::join(c.missing, "\n"));
 }
 
-// aggregate-<env>.{md,csv} of an env test.
-void aggregate_env_test(const SweepPlan& plan, const SweepEnvTest& test) {
-  const Collected c = collect(plan, "test-" + test.env);
+// What the tables of a test other than the final model's on its own env are of.
+std::string test_title(const TestKind& kind) {
+  const std::string best = kind.best ? "the best-validated models" : "";
+  if (kind.env == nullptr) return fmt::format("Table II, {} (`mthrl eval RUN --model best`)", best);
+  return fmt::format("On the {} env{}{} (`mthrl eval RUN{} --env {}`, no retraining)",
+                     kind.env->env, kind.best ? ", " : "", best, kind.best ? " --model best" : "",
+                     kind.env->env);
+}
+
+// aggregate-<kind>.{md,csv} of a test other than the final model's on its own env:
+// aggregate-<env>, aggregate-best, aggregate-best-<env>.
+void aggregate_test(const SweepPlan& plan, const TestKind& kind) {
+  const Collected c = collect(plan, kind.dir());
   if (c.methods.empty()) return;
-  auto [md, csv] = result_tables(
-      plan, c,
-      fmt::format("On the {} env (`mthrl eval RUN --env {}`, no retraining)", test.env, test.env));
+  auto [md, csv] = result_tables(plan, c, test_title(kind));
   if (const std::string checks = driving_checks(c.methods); !checks.empty()) {
     md += "\nDriving, not gaming the reward (as in aggregate.md).\n\n" + checks;
   }
   md += missing_runs(c);
-  write_file_atomically(plan.dir / fmt::format("aggregate-{}.md", test.env), md);
-  write_file_atomically(plan.dir / fmt::format("aggregate-{}.csv", test.env), csv);
+  const std::string name = "aggregate" + kind.dir().substr(std::string("test").size());
+  write_file_atomically(plan.dir / (name + ".md"), md);
+  write_file_atomically(plan.dir / (name + ".csv"), csv);
 }
 
 }  // namespace
@@ -219,7 +228,9 @@ AggregateReport aggregate_sweep(const SweepPlan& plan) {
   report.markdown += missing_runs(c);
   write_file_atomically(plan.dir / "aggregate.md", report.markdown);
   write_file_atomically(plan.dir / "aggregate.csv", csv);
-  for (const SweepEnvTest& test : plan.eval.envs) aggregate_env_test(plan, test);
+  for (const TestKind& kind : plan.tests()) {
+    if (kind.best || kind.env != nullptr) aggregate_test(plan, kind);
+  }
   return report;
 }
 

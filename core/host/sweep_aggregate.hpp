@@ -10,6 +10,9 @@
 //   (aggregate.md also tables the checks that the methods drive rather than game the reward:
 //   from the runs' test/distributions.csv, the share of test steps below 5 m/s and the
 //   heading's extremes relative to the lane)
+//   <sweep dir>/aggregate-<env>.{md,csv}, aggregate-best.{md,csv}, aggregate-best-<env>.{md,csv}
+//                              the same tables of the other tests: on eval.envs, and with
+//                              eval.best of the best-validated models
 //   <sweep dir>/validation.csv the runs' validation late in training (eval.csv, validation
 //                              seeds only), what tuning picks by: per method, the mean over its
 //                              runs of TR and CR_episode over the last kLateValidations

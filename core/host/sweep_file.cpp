@@ -75,6 +75,14 @@ T natural(const ConfigNode& node, const std::string& path, T least) {
   return value;
 }
 
+bool boolean(const ConfigNode& node, const std::string& path) {
+  const std::string& t = text(node, path);
+  if (t != "true" && t != "false") {
+    throw ConfigError(node.where(), path, fmt::format("expected true or false, got '{}'", t));
+  }
+  return t == "true";
+}
+
 // A row of the aggregate and part of a directory name: letters, digits and "._+-" only.
 std::string name(const ConfigNode& node, const std::string& path) {
   const std::string& t = text(node, path);
@@ -154,12 +162,16 @@ std::vector<SweepEnvTest> env_tests(const ConfigNode* node, int episodes) {
 SweepEvalSpec eval_spec(const ConfigNode* node) {
   SweepEvalSpec eval;
   if (node == nullptr) return eval;
-  check_keys(*node, "eval", {"episodes", "seed_base", "set", "record", "envs"});
+  check_keys(*node, "eval", {"episodes", "seed_base", "set", "record", "envs", "best"});
   if (const ConfigNode* n = node->find("episodes")) eval.episodes = natural(*n, "eval.episodes", 1);
   if (const ConfigNode* n = node->find("seed_base")) {
     eval.seed_base = natural<std::uint64_t>(*n, "eval.seed_base", 0);
   }
   if (const ConfigNode* n = node->find("record")) eval.record = natural(*n, "eval.record", 0);
+  if (const ConfigNode* n = node->find("best")) {
+    eval.best = boolean(*n, "eval.best");
+    eval.best_where = node->key_where("best");
+  }
   Overrides set = overrides(node->find("set"), "eval.set");
   eval.overrides = std::move(set.assignments);
   eval.override_wheres = std::move(set.wheres);

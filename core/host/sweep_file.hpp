@@ -12,6 +12,7 @@
 //   set: [runner.episodes=100]               # --set of every run, before its own
 //   eval: {episodes: 100, seed_base: 0, set: [env.duration=20]}   # the test of every run
 //     record: 2                              # optional: its first 2 episodes as traces
+//     best: true                             # optional: also test the best-validated models
 //     envs:                                  # optional: further tests on other envs
 //       highd: {episodes: 100, set: [env.path=data/highd]}   # `mthrl eval RUN --env highd`
 //
@@ -49,9 +50,9 @@ struct SweepEnvTest {
   SourceLocation where;  // of its key
 };
 
-// What `mthrl eval` of every run is given. `record` and `envs` add outputs, not results: they are
-// not part of a run's identity, and a complete run that lacks one of them gets it (while its
-// model is there).
+// What `mthrl eval` of every run is given. `record`, `envs` and `best` add outputs, not results:
+// they are not part of a run's identity, and a complete run that lacks one of them gets it
+// (while its model is there).
 struct SweepEvalSpec {
   int episodes = 100;
   std::uint64_t seed_base = 0;
@@ -59,6 +60,10 @@ struct SweepEvalSpec {
   std::vector<SourceLocation> override_wheres;
   int record = 0;  // the first `record` test episodes as traces (mthrl eval --record)
   std::vector<SweepEnvTest> envs;
+  // Every test (and env test) once more with the run's best-validated model (mthrl eval --model
+  // best) into RUN/test-best (test-best-<env>), aggregated as aggregate-best(-<env>).{md,csv}.
+  bool best = false;
+  SourceLocation best_where;  // of its key
 };
 
 struct SweepSpec {

@@ -52,6 +52,12 @@ using BuiltEnvs = std::set<std::string>;
 std::string checked_identity(const Registry& registry, const PlannedRun& run,
                              const SweepEvalSpec& eval, BuiltEnvs& built) {
   const PreparedRun prepared = prepare_run(registry, run.spec.config, run.train_overrides);
+  if (eval.best && prepared.runner->options().eval_every == 0) {
+    throw ConfigError(eval.best_where, "eval.best",
+                      fmt::format("the run {}-s{} validates nothing (runner.eval_every: 0), so it "
+                                  "has no best-validated model to test",
+                                  run.spec.method, run.spec.seed));
+  }
   check_overrides(registry, run, eval.overrides, eval.override_wheres);
   for (const SweepEnvTest& test : eval.envs) {
     // `mthrl eval --env NAME` swaps the env section in before the test's own overrides.

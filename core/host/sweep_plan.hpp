@@ -8,7 +8,8 @@
 // directory and is skipped.
 //
 //   <sweep dir>/runs/<id>/          a complete run: `mthrl train` + `mthrl eval` (+ the env tests'
-//                                   test-<env>/) + sweep-run.yaml
+//                                   test-<env>/, the best model's test-best[-<env>]/) +
+//                                   sweep-run.yaml
 //   <sweep dir>/runs/<id>.partial/  a run under way (or killed, or failed); renamed when complete
 //   <sweep dir>/logs/<id>.log       the stdout and stderr of its `mthrl train` and `mthrl eval`
 
@@ -25,6 +26,18 @@ struct PlannedRun {
   SweepRunSpec spec;
   std::string id;
   std::vector<std::string> train_overrides;  // spec.overrides, then runner.seed=<seed>
+};
+
+// One of the tests of every run: of its final or its best-validated model, on its own env or on
+// one of eval.envs.
+struct TestKind {
+  bool best = false;
+  const SweepEnvTest* env = nullptr;  // null: the run's own env
+
+  // "test", "test-best", "test-<env>", "test-best-<env>": its directory in a run's.
+  std::string dir() const {
+    return std::string(best ? "test-best" : "test") + (env != nullptr ? "-" + env->env : "");
+  }
 };
 
 struct SweepPlan {
@@ -44,9 +57,20 @@ struct SweepPlan {
     return run_dir(run) / "sweep-run.yaml";
   }
   bool complete(const PlannedRun& run) const { return std::filesystem::exists(stamp(run)); }
-  // Where `mthrl eval --env <env>` of a complete run writes.
-  std::filesystem::path env_test_dir(const PlannedRun& run, const std::string& env) const {
-    return run_dir(run) / ("test-" + env);
+  // Every test a run gets, in the order they run: the final model's (own env, then eval.envs),
+  // then with eval.best the best model's.
+  std::vector<TestKind> tests() const {
+    std::vector<TestKind> kinds;
+    for (const bool best : {false, true}) {
+      if (best && !eval.best) break;
+      kinds.push_back({.best = best, .env = nullptr});
+      for (const SweepEnvTest& env : eval.envs) kinds.push_back({.best = best, .env = &env});
+    }
+    return kinds;
+  }
+  // Where `mthrl eval [--model best] [--env <env>]` of a complete run writes.
+  std::filesystem::path test_dir(const PlannedRun& run, const TestKind& kind) const {
+    return run_dir(run) / kind.dir();
   }
 };
 

@@ -38,30 +38,24 @@ std::vector<std::string> train_args(const SweepPlan& plan, const PlannedRun& run
   return args;
 }
 
-// `mthrl eval DIR` with the test's episode count and the sweep's test seeds, then `extra`, then
-// the test's overrides.
+// `mthrl eval DIR` of one test: its episodes, the sweep's test seeds, the model and env it names
+// (the final model's test on the run's own env also records eval.record's traces), then its
+// overrides.
 std::vector<std::string> test_args(const SweepPlan& plan, const std::filesystem::path& dir,
-                                   int episodes, std::vector<std::string> extra,
-                                   const std::vector<std::string>& overrides) {
+                                   const TestKind& kind) {
+  const int episodes = kind.env != nullptr ? kind.env->episodes : plan.eval.episodes;
   std::vector<std::string> args = {"eval",        dir.string(),
                                    "--episodes",  std::to_string(episodes),
                                    "--seed-base", std::to_string(plan.eval.seed_base)};
-  args.insert(args.end(), extra.begin(), extra.end());
+  if (kind.best) args.insert(args.end(), {"--model", "best"});
+  if (kind.env != nullptr) {
+    args.insert(args.end(), {"--env", kind.env->env});
+  } else if (!kind.best && plan.eval.record > 0) {
+    args.insert(args.end(), {"--record", std::to_string(plan.eval.record)});
+  }
+  const auto& overrides = kind.env != nullptr ? kind.env->overrides : plan.eval.overrides;
   for (const std::string& assignment : overrides) args.insert(args.end(), {"--set", assignment});
   return args;
-}
-
-// The test on the run's own env (Table II), with the traces of eval.record.
-std::vector<std::string> eval_args(const SweepPlan& plan, const std::filesystem::path& dir) {
-  std::vector<std::string> extra;
-  if (plan.eval.record > 0) extra = {"--record", std::to_string(plan.eval.record)};
-  return test_args(plan, dir, plan.eval.episodes, extra, plan.eval.overrides);
-}
-
-// The test on another env of eval.envs (Table III's highd), into test-<env>/.
-std::vector<std::string> env_test_args(const SweepPlan& plan, const std::filesystem::path& dir,
-                                       const SweepEnvTest& test) {
-  return test_args(plan, dir, test.episodes, {"--env", test.env}, test.overrides);
 }
 
 // Runs `mthrl` with each of `verbs` in turn into the run's log, stopping at the first that fails
@@ -86,34 +80,38 @@ std::optional<RunOutcome> run_verbs(const SweepPlan& plan, const PlannedRun& run
   return std::nullopt;
 }
 
-// The env tests that a complete run lacks (its test-<env>/episodes.csv).
-std::vector<const SweepEnvTest*> missing_env_tests(const SweepPlan& plan, const PlannedRun& run) {
-  std::vector<const SweepEnvTest*> missing;
-  for (const SweepEnvTest& test : plan.eval.envs) {
-    if (!std::filesystem::exists(plan.env_test_dir(run, test.env) / "episodes.csv")) {
-      missing.push_back(&test);
+// The tests that a complete run lacks (their episodes.csv), of those whose model it has.
+std::vector<TestKind> missing_tests(const SweepPlan& plan, const PlannedRun& run) {
+  std::vector<TestKind> missing;
+  for (const TestKind& kind : plan.tests()) {
+    const char* model = kind.best ? "model-best" : "model";
+    if (!std::filesystem::exists(plan.test_dir(run, kind) / "episodes.csv") &&
+        std::filesystem::exists(plan.run_dir(run) / model)) {
+      missing.push_back(kind);
     }
   }
   return missing;
 }
 
-// Whether a complete run lacks the traces of eval.record (added to the sweep after it was run).
+// Whether a complete run lacks the traces of eval.record (added to the sweep after it was run),
+// and has the model to record them.
 bool missing_traces(const SweepPlan& plan, const PlannedRun& run) {
   return plan.eval.record > 0 &&
          !std::filesystem::exists(plan.run_dir(run) / "test" / "traces" /
-                                  fmt::format("episode_{}.json", plan.eval.record - 1));
+                                  fmt::format("episode_{}.json", plan.eval.record - 1)) &&
+         std::filesystem::exists(plan.run_dir(run) / "model");
 }
 
-// A complete run that lacks an output added to the sweep after it was run (an env test, the
-// traces): the tests again, from its model. They are deterministic, so the test's files come out
-// the same.
+// A complete run that lacks an output added to the sweep after it was run (an env test, a test
+// of the best model, the traces): the tests again, from its models. They are deterministic, so the
+// test's files come out the same.
 RunOutcome complete_outputs(const SweepPlan& plan, const PlannedRun& run,
                             const std::vector<std::string>& global_args) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::vector<std::string>> verbs;
-  if (missing_traces(plan, run)) verbs.push_back(eval_args(plan, plan.run_dir(run)));
-  for (const SweepEnvTest* test : missing_env_tests(plan, run)) {
-    verbs.push_back(env_test_args(plan, plan.run_dir(run), *test));
+  if (missing_traces(plan, run)) verbs.push_back(test_args(plan, plan.run_dir(run), {}));
+  for (const TestKind& kind : missing_tests(plan, run)) {
+    verbs.push_back(test_args(plan, plan.run_dir(run), kind));
   }
   if (const auto failed = run_verbs(plan, run, verbs, global_args)) return *failed;
   return {
@@ -135,8 +133,7 @@ void write_stamp(const SweepPlan& plan, const PlannedRun& run, double wall_s) {
 
 bool has_work(const SweepPlan& plan, const PlannedRun& run) {
   if (!plan.complete(run)) return true;
-  return (missing_traces(plan, run) || !missing_env_tests(plan, run).empty()) &&
-         std::filesystem::exists(plan.run_dir(run) / "model");
+  return missing_traces(plan, run) || !missing_tests(plan, run).empty();
 }
 
 RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
@@ -153,10 +150,9 @@ RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
       std::filesystem::create_directories(plan.log_file(run).parent_path());
       std::filesystem::remove(plan.log_file(run));
     }
-    std::vector<std::vector<std::string>> verbs = {train_args(plan, run),
-                                                   eval_args(plan, plan.partial_dir(run))};
-    for (const SweepEnvTest& test : plan.eval.envs) {
-      verbs.push_back(env_test_args(plan, plan.partial_dir(run), test));
+    std::vector<std::vector<std::string>> verbs = {train_args(plan, run)};
+    for (const TestKind& kind : plan.tests()) {
+      verbs.push_back(test_args(plan, plan.partial_dir(run), kind));
     }
     if (const auto failed = run_verbs(plan, run, verbs, global_args)) return *failed;
     const double wall_s =

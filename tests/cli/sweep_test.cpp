@@ -388,6 +388,59 @@ TEST(Sweep, TracesAndAnEnvTestAddedLaterAreMadeFromTheCompleteRunsWithoutTrainin
   EXPECT_EQ(lines(refused.err).size(), 1u) << refused.err;
 }
 
+TEST(Sweep, TheBestValidatedModelsAreTestedAndTabledBesideTheFinalOnes) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const fs::path data = testing::scratch_dir("highd") / "recording";
+  ASSERT_EQ(run_host({"export-highd", "--out", data.string(), "--duration", "30"}).status, 0);
+  const std::string base = fmt::format(
+      "configs: [{}]\nseeds: [0, 1]\nset: [runner.episodes=4, runner.eval_every=1, "
+      "runner.eval_episodes=1, env.duration=5]\n",
+      shipped_config("ppo"));
+  const std::string eval = "eval:\n  episodes: 2\n  set: [env.duration=5]\n";
+  const fs::path out = testing::scratch_dir("out") / "sweep";
+  ASSERT_EQ(sweep(sweep_file(base + eval), out).status, 0);
+  const std::vector<std::string> dirs = run_dirs(out);
+  EXPECT_FALSE(fs::exists(out / "runs" / dirs[0] / "test-best"));
+
+  // Added later: made from the complete runs' model-best/, which they have.
+  const HostRun best = sweep(
+      sweep_file(
+          base + eval +
+          fmt::format("  best: true\n  envs:\n    highd: {{episodes: 3, set: [env.path={}]}}\n",
+                      data.string())),
+      out);
+  ASSERT_EQ(best.status, 0) << best.err;
+  EXPECT_EQ(run_dirs(out), dirs);  // best is not in a run's identity
+  const fs::path run = out / "runs" / dirs[0];
+  EXPECT_EQ(lines(read_file(run / "test-best" / "episodes.csv")).size(), 3u);
+  EXPECT_EQ(lines(read_file(run / "test-best-highd" / "episodes.csv")).size(), 4u);
+  // The same test as `mthrl eval --model best` by hand.
+  const fs::path by_hand = testing::scratch_dir("by-hand") / "test";
+  ASSERT_EQ(run_host({"eval", run.string(), "--model", "best", "--episodes", "2", "--out",
+                      by_hand.string(), "--set", "env.duration=5"})
+                .status,
+            0);
+  EXPECT_EQ(read_file(run / "test-best" / "episodes.csv"), read_file(by_hand / "episodes.csv"));
+  EXPECT_THAT(read_file(out / "aggregate-best.md"),
+              HasSubstr("Table II, the best-validated models (`mthrl eval RUN --model best`)"));
+  EXPECT_THAT(read_file(out / "aggregate-best.md"), HasSubstr("ppo (seeds 0, 1: 4 test episodes)"));
+  EXPECT_THAT(read_file(out / "aggregate-best-highd.md"),
+              HasSubstr("On the highd env, the best-validated models (`mthrl eval RUN --model best "
+                        "--env highd`, no retraining)"));
+  EXPECT_TRUE(fs::exists(out / "aggregate-best.csv"));
+  EXPECT_TRUE(fs::exists(out / "aggregate-highd.md"));
+
+  // Runs that validate nothing have no best model: refused at the key before anything runs.
+  const HostRun refused =
+      sweep(sweep_file(fmt::format("configs: [{}]\nseeds: [0]\nset: [runner.eval_every=0]\n"
+                                   "eval: {{episodes: 2, best: true}}\n",
+                                   shipped_config("ppo"))),
+            testing::scratch_dir("out") / "other");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_THAT(refused.err, HasSubstr(":4:21: eval.best: the run ppo-s0 validates nothing"));
+  EXPECT_EQ(lines(refused.err).size(), 1u) << refused.err;
+}
+
 TEST(Sweep, AChangedConfigGetsNewRunsAndIsNeverMixedWithTheOld) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path out = testing::scratch_dir("out") / "sweep";
