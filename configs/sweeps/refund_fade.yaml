@@ -10,7 +10,7 @@
 #
 #   mthrl sweep configs/sweeps/refund_fade.yaml --out results/refund_fade
 set: [runner.episodes=500, runner.eval_every=50]
-eval: {episodes: 20, seed_base: 1000000}
+eval: {episodes: 20, seed_base: 1000000, best: true}
 configs: [../mthrl_hs_refund.yaml]
 seeds: [10, 11]
 variants:

@@ -35,9 +35,13 @@ order: seeds_first  # every method at seed 0, then at seed 1, ...: a part has wh
 # training's 0.3 (a synthetic Table III); make them first, from the repository root:
 #   mthrl export-highd --out data/highd-synthetic --episodes 8 --duration 60 --vc-ratio 0.5 --seed 7
 # With highD access, point env.path at your copy instead (plugins/envs/highd/README.md).
+# Every test once more with each run's best-validated model (model-best/, picked on the
+# validation seeds only) into test-best[-highd]/ and aggregate-best[-highd].md, beside the final
+# model's; runs trained before model-best existed have none and are listed there as missing.
 eval:
   episodes: 100
   seed_base: 0
   record: 2
+  best: true
   envs:
     highd: {episodes: 100, set: [env.path=data/highd-synthetic]}

@@ -106,17 +106,17 @@ std::optional<LateValidation> late_validation(const std::filesystem::path& eval_
 
 namespace {
 
-// The complete runs' results in one test directory of theirs (TestKind::dir()).
+// The complete runs' results of one of the tests (SweepPlan::results_dir).
 struct Collected {
   std::vector<MethodRuns> methods;
   std::set<std::string> builds;
   std::vector<std::string> missing;  // "- <id>: why"
 };
 
-Collected collect(const SweepPlan& plan, const std::string& test_dir) {
+Collected collect(const SweepPlan& plan, const TestKind& kind) {
   Collected c;
   for (const PlannedRun& run : plan.runs) {
-    const std::filesystem::path tested = plan.run_dir(run) / test_dir;
+    const std::filesystem::path tested = plan.results_dir(run, kind);
     if (!plan.complete(run)) {
       const std::string line = last_log_line(plan.log_file(run));
       c.missing.push_back(fmt::format("- {}: {}", run.id, line.empty() ? "not run" : line));
@@ -126,7 +126,7 @@ Collected collect(const SweepPlan& plan, const std::string& test_dir) {
       c.missing.push_back(
           fmt::format("- {}: no {}/ (the test was added after the run, and its "
                       "model is not here to run it)",
-                      run.id, test_dir));
+                      run.id, tested.filename().string()));
       continue;
     }
     auto it = std::find_if(c.methods.begin(), c.methods.end(),
@@ -191,7 +191,7 @@ std::string test_title(const TestKind& kind) {
 // aggregate-<kind>.{md,csv} of a test other than the final model's on its own env:
 // aggregate-<env>, aggregate-best, aggregate-best-<env>.
 void aggregate_test(const SweepPlan& plan, const TestKind& kind) {
-  const Collected c = collect(plan, kind.dir());
+  const Collected c = collect(plan, kind);
   if (c.methods.empty()) return;
   auto [md, csv] = result_tables(plan, c, test_title(kind));
   if (const std::string checks = driving_checks(c.methods); !checks.empty()) {
@@ -206,7 +206,7 @@ void aggregate_test(const SweepPlan& plan, const TestKind& kind) {
 }  // namespace
 
 AggregateReport aggregate_sweep(const SweepPlan& plan) {
-  const Collected c = collect(plan, "test");
+  const Collected c = collect(plan, TestKind{});
   AggregateReport report{.markdown = {}, .missing = c.missing.size()};
   if (c.methods.empty()) return report;
   auto [md, csv] = result_tables(plan, c, "Table II");

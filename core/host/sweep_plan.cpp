@@ -49,13 +49,20 @@ ExperimentConfig check_overrides(const Registry& registry, const PlannedRun& run
 // sweep share a few, and building one can mean reading a whole recording.
 using BuiltEnvs = std::set<std::string>;
 
-std::string checked_identity(const Registry& registry, const PlannedRun& run,
-                             const SweepEvalSpec& eval, BuiltEnvs& built) {
+// Whether the runner validates at least once in its training.
+bool validates(const runner::RunnerOptions& o) {
+  return o.eval_every > 0 && o.eval_episodes > 0 && o.episodes >= o.eval_every;
+}
+
+// Names `run` and sets run.learns.
+std::string checked_identity(const Registry& registry, PlannedRun& run, const SweepEvalSpec& eval,
+                             BuiltEnvs& built) {
   const PreparedRun prepared = prepare_run(registry, run.spec.config, run.train_overrides);
-  if (eval.best && prepared.runner->options().eval_every == 0) {
+  run.learns = prepared.runner->learns();
+  if (eval.best && run.learns && !validates(prepared.runner->options())) {
     throw ConfigError(eval.best_where, "eval.best",
-                      fmt::format("the run {}-s{} validates nothing (runner.eval_every: 0), so it "
-                                  "has no best-validated model to test",
+                      fmt::format("the run {}-s{} validates nothing (runner.eval_every, "
+                                  "eval_episodes, episodes), so it has no best-validated model",
                                   run.spec.method, run.spec.seed));
   }
   check_overrides(registry, run, eval.overrides, eval.override_wheres);
@@ -82,7 +89,7 @@ std::string checked_identity(const Registry& registry, const PlannedRun& run,
   return fmt::format("{}-s{}-{:016x}", run.spec.method, run.spec.seed, hash);
 }
 
-std::string identity(const Registry& registry, const PlannedRun& run, const SweepEvalSpec& eval,
+std::string identity(const Registry& registry, PlannedRun& run, const SweepEvalSpec& eval,
                      BuiltEnvs& built) {
   std::vector<SourceLocation> wheres = run.spec.override_wheres;
   wheres.push_back(run.spec.seed_where);

@@ -26,6 +26,9 @@ struct PlannedRun {
   SweepRunSpec spec;
   std::string id;
   std::vector<std::string> train_overrides;  // spec.overrides, then runner.seed=<seed>
+  // Whether its policies learn: a rule (IDM + Stanley) has one model, so its test of the best
+  // model is its test.
+  bool learns = true;
 };
 
 // One of the tests of every run: of its final or its best-validated model, on its own env or on
@@ -57,8 +60,8 @@ struct SweepPlan {
     return run_dir(run) / "sweep-run.yaml";
   }
   bool complete(const PlannedRun& run) const { return std::filesystem::exists(stamp(run)); }
-  // Every test a run gets, in the order they run: the final model's (own env, then eval.envs),
-  // then with eval.best the best model's.
+  // Every test of the sweep, in the order they run: the final model's (own env, then
+  // eval.envs), then with eval.best the best model's.
   std::vector<TestKind> tests() const {
     std::vector<TestKind> kinds;
     for (const bool best : {false, true}) {
@@ -67,6 +70,18 @@ struct SweepPlan {
       for (const SweepEnvTest& env : eval.envs) kinds.push_back({.best = best, .env = &env});
     }
     return kinds;
+  }
+  // The tests `run` gets: tests(), without the best model's for a run that learns nothing.
+  std::vector<TestKind> tests(const PlannedRun& run) const {
+    std::vector<TestKind> kinds = tests();
+    std::erase_if(kinds, [&](const TestKind& kind) { return kind.best && !run.learns; });
+    return kinds;
+  }
+  // Where `kind`'s results of `run` are: for a run that learns nothing, its best model is its
+  // final one.
+  std::filesystem::path results_dir(const PlannedRun& run, TestKind kind) const {
+    if (!run.learns) kind.best = false;
+    return test_dir(run, kind);
   }
   // Where `mthrl eval [--model best] [--env <env>]` of a complete run writes.
   std::filesystem::path test_dir(const PlannedRun& run, const TestKind& kind) const {

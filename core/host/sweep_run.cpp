@@ -83,7 +83,7 @@ std::optional<RunOutcome> run_verbs(const SweepPlan& plan, const PlannedRun& run
 // The tests that a complete run lacks (their episodes.csv), of those whose model it has.
 std::vector<TestKind> missing_tests(const SweepPlan& plan, const PlannedRun& run) {
   std::vector<TestKind> missing;
-  for (const TestKind& kind : plan.tests()) {
+  for (const TestKind& kind : plan.tests(run)) {
     const char* model = kind.best ? "model-best" : "model";
     if (!std::filesystem::exists(plan.test_dir(run, kind) / "episodes.csv") &&
         std::filesystem::exists(plan.run_dir(run) / model)) {
@@ -151,7 +151,7 @@ RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
       std::filesystem::remove(plan.log_file(run));
     }
     std::vector<std::vector<std::string>> verbs = {train_args(plan, run)};
-    for (const TestKind& kind : plan.tests()) {
+    for (const TestKind& kind : plan.tests(run)) {
       verbs.push_back(test_args(plan, plan.partial_dir(run), kind));
     }
     if (const auto failed = run_verbs(plan, run, verbs, global_args)) return *failed;

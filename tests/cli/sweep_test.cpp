@@ -392,15 +392,19 @@ TEST(Sweep, TheBestValidatedModelsAreTestedAndTabledBesideTheFinalOnes) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path data = testing::scratch_dir("highd") / "recording";
   ASSERT_EQ(run_host({"export-highd", "--out", data.string(), "--duration", "30"}).status, 0);
+  // PPO at two seeds, and the rule reference, which learns nothing: its one model is its best.
   const std::string base = fmt::format(
       "configs: [{}]\nseeds: [0, 1]\nset: [runner.episodes=4, runner.eval_every=1, "
-      "runner.eval_episodes=1, env.duration=5]\n",
-      shipped_config("ppo"));
+      "runner.eval_episodes=1, env.duration=5]\n"
+      "runs:\n  - {{config: {}, seed: 0, set: [runner.episodes=0], name: idm_stanley}}\n",
+      shipped_config("ppo"), shipped_config("idm_stanley"));
   const std::string eval = "eval:\n  episodes: 2\n  set: [env.duration=5]\n";
   const fs::path out = testing::scratch_dir("out") / "sweep";
   ASSERT_EQ(sweep(sweep_file(base + eval), out).status, 0);
   const std::vector<std::string> dirs = run_dirs(out);
-  EXPECT_FALSE(fs::exists(out / "runs" / dirs[0] / "test-best"));
+  ASSERT_EQ(dirs.size(), 3u);
+  ASSERT_THAT(dirs[0], StartsWith("idm_stanley-"));
+  EXPECT_FALSE(fs::exists(out / "runs" / dirs[1] / "test-best"));
 
   // Added later: made from the complete runs' model-best/, which they have.
   const HostRun best = sweep(
@@ -411,7 +415,8 @@ TEST(Sweep, TheBestValidatedModelsAreTestedAndTabledBesideTheFinalOnes) {
       out);
   ASSERT_EQ(best.status, 0) << best.err;
   EXPECT_EQ(run_dirs(out), dirs);  // best is not in a run's identity
-  const fs::path run = out / "runs" / dirs[0];
+  EXPECT_FALSE(fs::exists(out / "runs" / dirs[0] / "test-best"));
+  const fs::path run = out / "runs" / dirs[1];
   EXPECT_EQ(lines(read_file(run / "test-best" / "episodes.csv")).size(), 3u);
   EXPECT_EQ(lines(read_file(run / "test-best-highd" / "episodes.csv")).size(), 4u);
   // The same test as `mthrl eval --model best` by hand.
@@ -424,6 +429,9 @@ TEST(Sweep, TheBestValidatedModelsAreTestedAndTabledBesideTheFinalOnes) {
   EXPECT_THAT(read_file(out / "aggregate-best.md"),
               HasSubstr("Table II, the best-validated models (`mthrl eval RUN --model best`)"));
   EXPECT_THAT(read_file(out / "aggregate-best.md"), HasSubstr("ppo (seeds 0, 1: 4 test episodes)"));
+  EXPECT_THAT(read_file(out / "aggregate-best.md"),
+              HasSubstr("idm_stanley (seed 0: 2 test episodes)"));
+  EXPECT_THAT(read_file(out / "aggregate-best.md"), HasSubstr("Runs: 3 of 3 complete"));
   EXPECT_THAT(read_file(out / "aggregate-best-highd.md"),
               HasSubstr("On the highd env, the best-validated models (`mthrl eval RUN --model best "
                         "--env highd`, no retraining)"));
