@@ -1,4 +1,5 @@
-// `mthrl sweep SWEEP.yaml [--out DIR] [--workers N] [--list | --index I | --aggregate]`: the runs
+// `mthrl sweep SWEEP.yaml [--out DIR] [--workers N] [--retrain-missing-best]
+// [--list | --index I | --aggregate]`: the runs
 // of a sweep file (sweep_file.hpp), each `mthrl train` then `mthrl eval` into a run directory of
 // its own under DIR (sweep_plan.hpp), then one Table II of them all (sweep_aggregate.hpp).
 //
@@ -7,7 +8,9 @@
 // `--index I` runs the I-th, and `--aggregate` writes the table. A run found complete is
 // skipped, so a sweep that stopped is finished by running it again. SIGINT or SIGTERM stops a
 // sweep politely (stop_request.hpp): no new runs, the signal passed on to the runs under way,
-// which checkpoint; exit status 130 or 143, and no aggregate.
+// which checkpoint; exit status 130 or 143, and no aggregate. `--retrain-missing-best` trains
+// again the complete runs that have no model-best/, each checked to reproduce its test
+// (sweep_run.hpp).
 
 #include <fmt/format.h>
 
@@ -35,6 +38,7 @@ struct SweepArgs {
   bool list = false;
   std::int64_t index = -1;
   bool aggregate = false;
+  bool retrain_missing_best = false;
 };
 
 // Open MPI's mpirun, or a PMIx/PMI launcher (srun), sets these in every rank.
@@ -122,7 +126,8 @@ int sweep_verb(const HostContext& context, const SweepArgs& args) {
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path("sweeps") / std::filesystem::path(args.file).stem()
                        : std::filesystem::path(args.out);
-  const SweepPlan plan = plan_sweep(context.registry, read_sweep_file(args.file), out);
+  SweepPlan plan = plan_sweep(context.registry, read_sweep_file(args.file), out);
+  plan.retrain_missing_best = args.retrain_missing_best;
   const std::vector<std::string> global = global_args(context.search);
   if (args.list) return list_runs(plan);
   if (args.aggregate) return aggregate(plan, 0);
@@ -165,6 +170,9 @@ Handler add_sweep_verb(CLI::App& app, HostContext& context) {
   verb->add_option("--index", args->index, "Run only the I-th run (0-based; a Slurm array task)")
       ->type_name("I")
       ->check(CLI::NonNegativeNumber);
+  verb->add_flag("--retrain-missing-best", args->retrain_missing_best,
+                 "Train again the complete runs without model-best/ (trained before mthrl kept "
+                 "it); each must reproduce its test, or both are kept");
   verb->add_flag("--aggregate", args->aggregate,
                  "Only aggregate the complete runs into DIR/aggregate.{md,csv}");
   return [&context, args] { return sweep_verb(context, *args); };

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
+#include <iterator>
 #include <optional>
 
 #include "build_commit.hpp"
@@ -129,17 +130,38 @@ void write_stamp(const SweepPlan& plan, const PlannedRun& run, double wall_s) {
                   run.id, run.spec.method, run.spec.seed, kBuildCommit, wall_s));
 }
 
+// Whether a complete run is to be trained again for its model-best/.
+bool retrains(const SweepPlan& plan, const PlannedRun& run) {
+  return plan.retrain_missing_best && run.learns && plan.complete(run) &&
+         !std::filesystem::exists(plan.run_dir(run) / "model-best");
+}
+
+// "" when the retrained run's test reproduces the complete run's, else why not.
+std::string reproduction_error(const SweepPlan& plan, const PlannedRun& run) {
+  const auto read = [](const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::filesystem::path old_test = plan.run_dir(run) / "test" / "episodes.csv";
+  const std::filesystem::path new_test = plan.partial_dir(run) / "test" / "episodes.csv";
+  if (read(old_test) == read(new_test)) return "";
+  return fmt::format(
+      "retrained, its {} differs from the complete run's {} (build {} then, {} now): kept both",
+      new_test.string(), old_test.string(), run_build(plan, run), kBuildCommit);
+}
+
 }  // namespace
 
 bool has_work(const SweepPlan& plan, const PlannedRun& run) {
-  if (!plan.complete(run)) return true;
+  if (!plan.complete(run) || retrains(plan, run)) return true;
   return missing_traces(plan, run) || !missing_tests(plan, run).empty();
 }
 
 RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
                        const std::vector<std::string>& global_args) {
   const PlannedRun& run = plan.runs.at(index);
-  if (plan.complete(run)) {
+  const bool retraining = retrains(plan, run);
+  if (plan.complete(run) && !retraining) {
     if (has_work(plan, run)) return complete_outputs(plan, run, global_args);
     return {.status = RunOutcome::Status::kSkipped, .error = {}, .wall_s = 0};
   }
@@ -148,13 +170,18 @@ RunOutcome execute_run(const SweepPlan& plan, std::size_t index,
     if (!resumable(plan, run)) {
       std::filesystem::remove_all(plan.partial_dir(run));
       std::filesystem::create_directories(plan.log_file(run).parent_path());
-      std::filesystem::remove(plan.log_file(run));
+      if (!retraining) std::filesystem::remove(plan.log_file(run));
     }
     std::vector<std::vector<std::string>> verbs = {train_args(plan, run)};
     for (const TestKind& kind : plan.tests(run)) {
       verbs.push_back(test_args(plan, plan.partial_dir(run), kind));
     }
     if (const auto failed = run_verbs(plan, run, verbs, global_args)) return *failed;
+    if (retraining) {
+      if (std::string error = reproduction_error(plan, run); !error.empty()) {
+        return {.status = RunOutcome::Status::kFailed, .error = std::move(error), .wall_s = 0};
+      }
+    }
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     write_stamp(plan, run, wall_s);

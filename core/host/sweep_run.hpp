@@ -4,6 +4,11 @@
 // found complete is skipped; an unfinished one resumes its training from its newest checkpoint
 // (`mthrl train --resume`, bit-identical to an uninterrupted run), or starts anew when its
 // training had not set its directory up yet; its test is rerun.
+//
+// With SweepPlan::retrain_missing_best, a complete run that learns but lacks model-best/ is run
+// again the same way, beside it in its .partial directory (its log goes on after the old one's).
+// Training is deterministic, so the new test/episodes.csv must equal the old byte for byte: then
+// the new run replaces the old; else the run fails with the reason and both are kept.
 
 #include <cstddef>
 #include <filesystem>
@@ -22,8 +27,9 @@ struct RunOutcome {
   double wall_s = 0;
 };
 
-// Whether the run has anything left to do: it is not complete, or it is but lacks an env test or
-// the traces of eval.record (added to the sweep file later) and still has its model to run them.
+// Whether the run has anything left to do: it is not complete, or it is but lacks a test or the
+// traces of eval.record (added to the sweep file later) and still has the model to run them, or
+// it is to be retrained (SweepPlan::retrain_missing_best).
 bool has_work(const SweepPlan& plan, const PlannedRun& run);
 
 // `global_args` are the host options the children need (--plugin-dir ...). Never throws for a

@@ -449,6 +449,48 @@ TEST(Sweep, TheBestValidatedModelsAreTestedAndTabledBesideTheFinalOnes) {
   EXPECT_EQ(lines(refused.err).size(), 1u) << refused.err;
 }
 
+TEST(Sweep, RetrainingARunWithoutModelBestReproducesItsTestAndAddsTheBestModel) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const fs::path file = sweep_file(fmt::format(
+      "configs: [{}]\nseeds: [0, 1]\nset: [runner.episodes=3, runner.eval_every=1, "
+      "runner.eval_episodes=1, env.duration=5]\n"
+      "runs:\n  - {{config: {}, seed: 0, set: [runner.episodes=0], name: idm_stanley}}\n"
+      "eval: {{episodes: 2, set: [env.duration=5], best: true}}\n",
+      shipped_config("ppo"), shipped_config("idm_stanley")));
+  const fs::path out = testing::scratch_dir("out") / "sweep";
+  ASSERT_EQ(sweep(file, out).status, 0);
+  const std::vector<std::string> dirs = run_dirs(out);
+  ASSERT_EQ(dirs.size(), 3u);
+  // The seed-0 run as one trained before model-best existed.
+  const fs::path old = out / "runs" / dirs[1], other = out / "runs" / dirs[2];
+  fs::remove_all(old / "model-best");
+  fs::remove_all(old / "test-best");
+  const std::string test = read_file(old / "test" / "episodes.csv");
+  const auto other_stamped = fs::last_write_time(other / "sweep-run.yaml");
+  const auto rule_stamped = fs::last_write_time(out / "runs" / dirs[0] / "sweep-run.yaml");
+  // A plain rerun cannot make its best test: no model-best to run it from.
+  EXPECT_EQ(sweep(file, out).status, 0);  // Table II itself is whole
+  EXPECT_THAT(read_file(out / "aggregate-best.md"), HasSubstr("- " + dirs[1] + ": no test-best/"));
+
+  const HostRun retrained = sweep(file, out, {"--retrain-missing-best"});
+  ASSERT_EQ(retrained.status, 0) << retrained.err;
+  EXPECT_TRUE(fs::exists(old / "model-best" / "validation.yaml"));
+  EXPECT_EQ(read_file(old / "test" / "episodes.csv"), test);
+  EXPECT_TRUE(fs::exists(old / "test-best" / "episodes.csv"));
+  EXPECT_EQ(fs::last_write_time(other / "sweep-run.yaml"), other_stamped);  // had one
+  EXPECT_EQ(fs::last_write_time(out / "runs" / dirs[0] / "sweep-run.yaml"), rule_stamped);
+  EXPECT_THAT(read_file(out / "aggregate-best.md"), HasSubstr("Runs: 3 of 3 complete"));
+
+  // A run whose retraining does not reproduce its test is reported, and both are kept.
+  fs::remove_all(old / "model-best");
+  testing::write_file(old / "test" / "episodes.csv", test + "0\n");
+  const HostRun differs = sweep(file, out, {"--retrain-missing-best"});
+  EXPECT_EQ(differs.status, 1);
+  EXPECT_THAT(differs.err, HasSubstr("differs from the complete run's"));
+  EXPECT_EQ(read_file(old / "test" / "episodes.csv"), test + "0\n");
+  EXPECT_TRUE(fs::exists(out / "runs" / (dirs[1] + ".partial") / "test" / "episodes.csv"));
+}
+
 TEST(Sweep, AChangedConfigGetsNewRunsAndIsNeverMixedWithTheOld) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path out = testing::scratch_dir("out") / "sweep";
