@@ -61,10 +61,11 @@ std::optional<std::pair<std::string, std::string>> validation_tables(
                                          [](const MethodRuns& m) { return !m.validation.empty(); });
   if (!any_validated) return std::nullopt;
   std::string md = fmt::format(
-      "| Method | runs | TR, last {0} | CR_episode, last {0} | TR, last | last at episode |\n"
-      "|:---|---:|---:|---:|---:|---:|\n",
+      "| Method | runs | TR, last {0} | CR_episode, last {0} | TR, last | last at episode | TR, "
+      "best |\n"
+      "|:---|---:|---:|---:|---:|---:|---:|\n",
       kLateValidations);
-  std::string csv = "method,runs,TR_late,CR_episode_late,TR_last,last_episode\n";
+  std::string csv = "method,runs,TR_late,CR_episode_late,TR_last,last_episode,TR_best\n";
   for (const MethodRuns& m : methods) {
     if (m.validation.empty()) continue;
     LateValidation mean;
@@ -73,13 +74,14 @@ std::optional<std::pair<std::string, std::string>> validation_tables(
       mean.cr_episode += v.cr_episode;
       mean.last_tr += v.last_tr;
       mean.last_episode = std::max(mean.last_episode, v.last_episode);
+      mean.best_tr += v.best_tr;
     }
     const auto n = static_cast<double>(m.validation.size());
-    md +=
-        fmt::format("| {} | {} | {:.2f} | {:.1f}% | {:.2f} | {} |\n", m.method, m.validation.size(),
-                    mean.tr / n, 100 * mean.cr_episode / n, mean.last_tr / n, mean.last_episode);
-    csv += fmt::format("{},{},{},{},{},{}\n", m.method, m.validation.size(), mean.tr / n,
-                       mean.cr_episode / n, mean.last_tr / n, mean.last_episode);
+    md += fmt::format("| {} | {} | {:.2f} | {:.1f}% | {:.2f} | {} | {:.2f} |\n", m.method,
+                      m.validation.size(), mean.tr / n, 100 * mean.cr_episode / n, mean.last_tr / n,
+                      mean.last_episode, mean.best_tr / n);
+    csv += fmt::format("{},{},{},{},{},{},{}\n", m.method, m.validation.size(), mean.tr / n,
+                       mean.cr_episode / n, mean.last_tr / n, mean.last_episode, mean.best_tr / n);
   }
   return std::pair{md, csv};
 }
@@ -101,6 +103,7 @@ std::optional<LateValidation> late_validation(const std::filesystem::path& eval_
   v.cr_episode /= n;
   v.last_tr = c.at("TR").back();
   v.last_episode = static_cast<std::int64_t>(c.at("episode").back());
+  v.best_tr = *std::max_element(c.at("TR").begin(), c.at("TR").end());
   return v;
 }
 

@@ -16,7 +16,8 @@
 //   <sweep dir>/validation.csv the runs' validation late in training (eval.csv, validation
 //                              seeds only), what tuning picks by: per method, the mean over its
 //                              runs of TR and CR_episode over the last kLateValidations
-//                              validations, and of the last validation's TR; also in aggregate.md
+//                              validations, of the last validation's TR and of the highest
+//                              validation TR (the best model's); also in aggregate.md
 //
 // A row per method in sweep order, over the runs of that method that are complete. Nothing in
 // either file depends on timing or on how the runs were spread over workers.
@@ -38,6 +39,7 @@ struct LateValidation {
   double tr = 0, cr_episode = 0;  // means over the last kLateValidations rows of eval.csv
   double last_tr = 0;
   std::int64_t last_episode = 0;
+  double best_tr = 0;  // the highest row's: the validation whose policies model-best/ holds
 };
 // Nothing when the run has no eval.csv or no row in it.
 std::optional<LateValidation> late_validation(const std::filesystem::path& eval_csv);

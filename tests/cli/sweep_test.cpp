@@ -313,24 +313,30 @@ TEST(Sweep, TheValidationOfTheRunsIsTabledForTuning) {
   const fs::path out = testing::scratch_dir("out") / "sweep";
   const HostRun run = sweep(file, out);
   ASSERT_EQ(run.status, 0) << run.err;
-  // Each run's late TR: the mean of its last 3 of 4 validations; the row: their mean.
-  double late = 0;
+  // Each run's late TR: the mean of its last 3 of 4 validations; its best: the highest of the 4;
+  // the row: the means over the runs.
+  double late = 0, best = 0;
   for (const std::string& dir : run_dirs(out)) {
     const std::vector<std::string> rows = lines(read_file(out / "runs" / dir / "eval.csv"));
     ASSERT_EQ(rows.size(), 5u) << dir;
-    for (std::size_t r = 2; r < 5; ++r) {
+    double highest = -1e300;
+    for (std::size_t r = 1; r < 5; ++r) {
       const std::string& row = rows[r];
       std::size_t at = 0;
       for (int c = 0; c < 3; ++c) at = row.find(',', at) + 1;  // episode,episodes,wall_s,TR
-      late += std::stod(row.substr(at)) / 6;
+      const double tr = std::stod(row.substr(at));
+      if (r >= 2) late += tr / 6;
+      highest = std::max(highest, tr);
     }
+    best += highest / 2;
   }
   const std::vector<std::string> table = lines(read_file(out / "validation.csv"));
   ASSERT_EQ(table.size(), 2u);
-  EXPECT_EQ(table[0], "method,runs,TR_late,CR_episode_late,TR_last,last_episode");
+  EXPECT_EQ(table[0], "method,runs,TR_late,CR_episode_late,TR_last,last_episode,TR_best");
   EXPECT_THAT(table[1], StartsWith("ppo,2,"));
   EXPECT_NEAR(std::stod(table[1].substr(6)), late, 1e-9);
-  EXPECT_THAT(table[1], ::testing::EndsWith(",4"));
+  EXPECT_NEAR(std::stod(table[1].substr(table[1].rfind(',') + 1)), best, 1e-9);
+  EXPECT_THAT(table[1], HasSubstr(",4,"));  // the last validation's episode
   const std::string aggregate = read_file(out / "aggregate.md");
   EXPECT_THAT(aggregate, HasSubstr("| Method | runs | TR, last 3 |"));
   // The driving checks pool the test steps of both runs: one test episode of at most 50 steps each.
