@@ -58,6 +58,14 @@ fs::path mthrl_h_sweep(const std::string& seeds, int episodes, int test_episodes
                   shipped_config("mthrl_h"), seeds, episodes, test_episodes));
 }
 
+// A short highD-format recording for an env test (`mthrl export-highd`); empty if it failed.
+fs::path exported_recording() {
+  const fs::path data = testing::scratch_dir("highd") / "recording";
+  const HostRun exported = run_host({"export-highd", "--out", data.string(), "--duration", "30"});
+  EXPECT_EQ(exported.status, 0) << exported.err;
+  return exported.status == 0 ? data : fs::path();
+}
+
 // The directories under out/runs/, by name.
 std::vector<std::string> run_dirs(const fs::path& out) {
   std::vector<std::string> names;
@@ -348,8 +356,8 @@ TEST(Sweep, TheValidationOfTheRunsIsTabledForTuning) {
 
 TEST(Sweep, TracesAndAnEnvTestAddedLaterAreMadeFromTheCompleteRunsWithoutTraining) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const fs::path data = testing::scratch_dir("highd") / "recording";
-  ASSERT_EQ(run_host({"export-highd", "--out", data.string(), "--duration", "30"}).status, 0);
+  const fs::path data = exported_recording();
+  ASSERT_FALSE(data.empty());
   const std::string base = fmt::format(
       "configs: [{}]\nseeds: [0, 1]\nset: [runner.episodes=2, runner.eval_every=0, "
       "env.duration=5]\n",
@@ -396,8 +404,8 @@ TEST(Sweep, TracesAndAnEnvTestAddedLaterAreMadeFromTheCompleteRunsWithoutTrainin
 
 TEST(Sweep, TheBestValidatedModelsAreTestedAndTabledBesideTheFinalOnes) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
-  const fs::path data = testing::scratch_dir("highd") / "recording";
-  ASSERT_EQ(run_host({"export-highd", "--out", data.string(), "--duration", "30"}).status, 0);
+  const fs::path data = exported_recording();
+  ASSERT_FALSE(data.empty());
   // PPO at two seeds, and the rule reference, which learns nothing: its one model is its best.
   const std::string base = fmt::format(
       "configs: [{}]\nseeds: [0, 1]\nset: [runner.episodes=4, runner.eval_every=1, "
