@@ -128,6 +128,10 @@ int sweep_verb(const HostContext& context, const SweepArgs& args) {
                        : std::filesystem::path(args.out);
   SweepPlan plan = plan_sweep(context.registry, read_sweep_file(args.file), out);
   plan.retrain_missing_best = args.retrain_missing_best;
+  if (plan.retrain_missing_best && !plan.eval.best) {
+    throw std::invalid_argument(
+        "--retrain-missing-best: the sweep file tests no best-validated models (eval.best)");
+  }
   const std::vector<std::string> global = global_args(context.search);
   if (args.list) return list_runs(plan);
   if (args.aggregate) return aggregate(plan, 0);
@@ -171,8 +175,8 @@ Handler add_sweep_verb(CLI::App& app, HostContext& context) {
       ->type_name("I")
       ->check(CLI::NonNegativeNumber);
   verb->add_flag("--retrain-missing-best", args->retrain_missing_best,
-                 "Train again the complete runs without model-best/ (trained before mthrl kept "
-                 "it); each must reproduce its test, or both are kept");
+                 "Train again the complete runs without model-best/ and test-best/ (trained "
+                 "before mthrl kept them); each must reproduce its test, or both are kept");
   verb->add_flag("--aggregate", args->aggregate,
                  "Only aggregate the complete runs into DIR/aggregate.{md,csv}");
   return [&context, args] { return sweep_verb(context, *args); };

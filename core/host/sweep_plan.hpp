@@ -47,8 +47,8 @@ struct SweepPlan {
   std::filesystem::path dir;
   SweepEvalSpec eval;
   std::vector<PlannedRun> runs;
-  // `mthrl sweep --retrain-missing-best`: complete runs that learn but have no model-best/
-  // (trained before mthrl kept one) are trained and tested again (sweep_run.hpp).
+  // `mthrl sweep --retrain-missing-best`: complete runs that learn but have neither model-best/
+  // nor its test (trained before mthrl kept one) are trained and tested again (sweep_run.hpp).
   bool retrain_missing_best = false;
 
   std::filesystem::path run_dir(const PlannedRun& run) const { return dir / "runs" / run.id; }

@@ -130,10 +130,13 @@ void write_stamp(const SweepPlan& plan, const PlannedRun& run, double wall_s) {
                   run.id, run.spec.method, run.spec.seed, kBuildCommit, wall_s));
 }
 
-// Whether a complete run is to be trained again for its model-best/.
+// Whether a complete run is to be trained again for its model-best/: it lacks the best model's
+// test, and the model to run it.
 bool retrains(const SweepPlan& plan, const PlannedRun& run) {
   return plan.retrain_missing_best && run.learns && plan.complete(run) &&
-         !std::filesystem::exists(plan.run_dir(run) / "model-best");
+         !std::filesystem::exists(plan.run_dir(run) / "model-best") &&
+         !std::filesystem::exists(plan.test_dir(run, {.best = true, .env = nullptr}) /
+                                  "episodes.csv");
 }
 
 // "" when the retrained run's test reproduces the complete run's, else why not.

@@ -5,10 +5,11 @@
 // (`mthrl train --resume`, bit-identical to an uninterrupted run), or starts anew when its
 // training had not set its directory up yet; its test is rerun.
 //
-// With SweepPlan::retrain_missing_best, a complete run that learns but lacks model-best/ is run
-// again the same way, beside it in its .partial directory (its log goes on after the old one's).
-// Training is deterministic, so the new test/episodes.csv must equal the old byte for byte: then
-// the new run replaces the old; else the run fails with the reason and both are kept.
+// With SweepPlan::retrain_missing_best, a complete run that learns but lacks both model-best/
+// and test-best/ (a clone has the test, not the weights) is run again the same way, beside it in
+// its .partial directory (its log goes on after the old one's). Training is deterministic, so the
+// new test/episodes.csv must equal the old byte for byte: then the new run replaces the old; else
+// the run fails with the reason and both are kept.
 
 #include <cstddef>
 #include <filesystem>

@@ -494,9 +494,22 @@ TEST(Sweep, RetrainingARunWithoutModelBestReproducesItsTestAndAddsTheBestModel) 
   EXPECT_EQ(fs::last_write_time(other / "sweep-run.yaml"), other_stamped);  // had one
   EXPECT_EQ(fs::last_write_time(out / "runs" / dirs[0] / "sweep-run.yaml"), rule_stamped);
   EXPECT_THAT(read_file(out / "aggregate-best.md"), HasSubstr("Runs: 3 of 3 complete"));
+  // A run with the best model's test but not its weights (a clone of committed results) is not.
+  fs::remove_all(other / "model-best");
+  ASSERT_EQ(sweep(file, out, {"--retrain-missing-best"}).status, 0);
+  EXPECT_EQ(fs::last_write_time(other / "sweep-run.yaml"), other_stamped);
+  // The flag needs the sweep to test best models.
+  const fs::path plain = testing::write_file(
+      testing::scratch_dir("plain") / "sweep.yaml",
+      fmt::format("configs: [{}]\nseeds: [0]\neval: {{episodes: 2}}\n", shipped_config("ppo")));
+  const HostRun without_best =
+      sweep(plain, testing::scratch_dir("plain-out") / "sweep", {"--retrain-missing-best"});
+  EXPECT_EQ(without_best.status, 2);
+  EXPECT_THAT(without_best.err, HasSubstr("tests no best-validated models (eval.best)"));
 
   // A run whose retraining does not reproduce its test is reported, and both are kept.
   fs::remove_all(old / "model-best");
+  fs::remove_all(old / "test-best");
   testing::write_file(old / "test" / "episodes.csv", test + "0\n");
   const HostRun differs = sweep(file, out, {"--retrain-missing-best"});
   EXPECT_EQ(differs.status, 1);
