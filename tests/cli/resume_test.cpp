@@ -11,10 +11,11 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
-#include <sstream>
 #include <thread>
 
+#include "mthrl/io/csv_columns.hpp"
 #include "support/host_run.hpp"
 #include "support/test_paths.hpp"
 
@@ -125,21 +126,13 @@ TEST_F(Resume, TheReferenceRunTrainsBothLevelsAndInterleavesCheckpointsAndValida
 TEST_F(Resume, ModelBestHoldsTheModelOfTheValidationWithTheHighestTR) {
   const fs::path dir = testing::scratch_dir("run") / "run";
   ASSERT_EQ(run_host(improving_args(dir, 1)).status, 0);  // model/ after every episode
-  // The first of the highest mean TRs in eval.csv (episode, episodes, wall_s, TR, ...).
-  std::int64_t best = 0;
-  std::string best_tr;
-  double highest = 0;
-  const std::vector<std::string> rows = lines(read(dir / "eval.csv"));
-  for (std::size_t r = 1; r < rows.size(); ++r) {
-    std::vector<std::string> cells;
-    std::stringstream row(rows[r]);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    if (best == 0 || std::stod(cells[3]) > highest) {
-      best = std::stoll(cells[0]);
-      best_tr = cells[3];
-      highest = std::stod(best_tr);
-    }
-  }
+  // The first of the highest mean TRs in eval.csv (written shortest round-trip, so the same text
+  // formats back from the number).
+  const io::CsvColumns validations = io::read_csv_columns(dir / "eval.csv", {"episode", "TR"});
+  const std::vector<double>& tr = validations.at("TR");
+  const auto first_highest = std::max_element(tr.begin(), tr.end()) - tr.begin();
+  const auto best = static_cast<std::int64_t>(validations.at("episode")[first_highest]);
+  const double best_tr = tr[first_highest];
   ASSERT_GT(best, 2);   // replaced at least once
   ASSERT_LT(best, 12);  // not the final model: the test tells the two apart
   EXPECT_EQ(read(dir / "model-best" / "validation.yaml"),
