@@ -8,9 +8,9 @@
 // `--index I` runs the I-th, and `--aggregate` writes the table. A run found complete is
 // skipped, so a sweep that stopped is finished by running it again. SIGINT or SIGTERM stops a
 // sweep politely (stop_request.hpp): no new runs, the signal passed on to the runs under way,
-// which checkpoint; exit status 130 or 143, and no aggregate. `--retrain-missing-best` trains
-// again the complete runs that have no model-best/, each checked to reproduce its test
-// (sweep_run.hpp).
+// which checkpoint; exit status 130 or 143, and no aggregate. `--retrain-missing-best` (with
+// eval.best) trains again the complete runs that have neither model-best/ nor test-best/, each
+// checked to reproduce its test (sweep_run.hpp).
 
 #include <fmt/format.h>
 
