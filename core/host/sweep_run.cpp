@@ -5,13 +5,13 @@
 #include <chrono>
 #include <csignal>
 #include <fstream>
-#include <iterator>
 #include <optional>
 
 #include "build_commit.hpp"
 #include "child_process.hpp"
 #include "mthrl/config/composer.hpp"
 #include "mthrl/io/atomic_file.hpp"
+#include "mthrl/io/read_file.hpp"
 #include "stop_request.hpp"
 
 namespace mthrl::host {
@@ -141,13 +141,10 @@ bool retrains(const SweepPlan& plan, const PlannedRun& run) {
 
 // "" when the retrained run's test reproduces the complete run's, else why not.
 std::string reproduction_error(const SweepPlan& plan, const PlannedRun& run) {
-  const auto read = [](const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   const std::filesystem::path old_test = plan.run_dir(run) / "test" / "episodes.csv";
   const std::filesystem::path new_test = plan.partial_dir(run) / "test" / "episodes.csv";
-  if (read(old_test) == read(new_test)) return "";
+  constexpr std::size_t kLimit = std::size_t{1} << 30;  // a test table, far below it
+  if (io::read_file_bounded(old_test, kLimit) == io::read_file_bounded(new_test, kLimit)) return "";
   return fmt::format(
       "retrained, its {} differs from the complete run's {} (build {} then, {} now): kept both",
       new_test.string(), old_test.string(), run_build(plan, run), kBuildCommit);
