@@ -8,6 +8,7 @@ set(core_sources
     src/config/yaml_tree.cpp
     src/config/composer.cpp
     src/config/resolved.cpp
+    src/config/scalar.cpp
     src/config/schema.cpp
     src/config/suggest.cpp
     src/bounds.cpp

@@ -4,34 +4,20 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <string_view>
+#include <utility>
 
 #include "mthrl/config/composer.hpp"
 #include "mthrl/config/error.hpp"
 #include "mthrl/config/key_spec.hpp"
+#include "mthrl/config/scalar.hpp"
 #include "mthrl/config/suggest.hpp"
 
 namespace mthrl::host {
 namespace {
 
-const char* describe(const ConfigNode& node) {
-  switch (node.kind()) {
-    case ConfigNode::Kind::kNull:
-      return "nothing";
-    case ConfigNode::Kind::kScalar:
-      return "a scalar";
-    case ConfigNode::Kind::kSequence:
-      return "a list";
-    case ConfigNode::Kind::kMap:
-      return "a map";
-  }
-  return "?";
-}
-
 void expect(bool ok, const ConfigNode& node, const std::string& path, const char* what) {
-  if (!ok)
-    throw ConfigError(node.where(), path, fmt::format("expected {}, got {}", what, describe(node)));
+  if (!ok) throw_type_error(node, path, what);
 }
 
 // Refuses any key of `map` not in `known`, at the key's own position.
@@ -58,34 +44,22 @@ const std::vector<ConfigNode>& list(const ConfigNode& node, const std::string& p
   return node.items();
 }
 
-const std::string& text(const ConfigNode& node, const std::string& path) {
-  expect(node.is_scalar(), node, path, "a scalar");
-  return node.text();
-}
-
+// An integer of at least `least` that fits T, written as a config's integers are.
 template <class T>
 T natural(const ConfigNode& node, const std::string& path, T least) {
-  const std::string& t = text(node, path);
-  T value = 0;
-  const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (error != std::errc() || end != t.data() + t.size() || value < least) {
-    throw ConfigError(node.where(), path,
-                      fmt::format("expected an integer >= {}, got '{}'", least, t));
+  const std::int64_t value = parse_int(node, path);
+  if (value < static_cast<std::int64_t>(least)) {
+    throw ConfigError(node.where(), path, fmt::format("must be >= {}, got {}", least, value));
   }
-  return value;
-}
-
-bool boolean(const ConfigNode& node, const std::string& path) {
-  const std::string& t = text(node, path);
-  if (t != "true" && t != "false") {
-    throw ConfigError(node.where(), path, fmt::format("expected true or false, got '{}'", t));
+  if (!std::in_range<T>(value)) {
+    throw ConfigError(node.where(), path, fmt::format("integer out of range: {}", value));
   }
-  return t == "true";
+  return static_cast<T>(value);
 }
 
 // A row of the aggregate and part of a directory name: letters, digits and "._+-" only.
 std::string name(const ConfigNode& node, const std::string& path) {
-  const std::string& t = text(node, path);
+  const std::string t = parse_string(node, path);
   const bool ok = !t.empty() && std::all_of(t.begin(), t.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) ||
            std::string_view("._+-").find(c) != std::string_view::npos;
@@ -96,7 +70,7 @@ std::string name(const ConfigNode& node, const std::string& path) {
 
 // A config path, relative to the file the path is written in (which may be an included one).
 std::filesystem::path config_path(const ConfigNode& node, const std::string& path) {
-  const std::filesystem::path written = text(node, path);
+  const std::filesystem::path written = parse_string(node, path);
   return (std::filesystem::path(node.where().file).parent_path() / written).lexically_normal();
 }
 
@@ -112,11 +86,11 @@ Overrides overrides(const ConfigNode* node, const std::string& path) {
   if (node == nullptr) return out;
   expect(node->is_sequence(), *node, path, "a list");
   for (const ConfigNode& item : node->items()) {
-    const std::string& assignment = text(item, path);
+    std::string assignment = parse_string(item, path);
     if (assignment.starts_with("runner.seed=")) {
       throw ConfigError(item.where(), path, "runner.seed is the sweep's seeds axis, not a --set");
     }
-    out.assignments.push_back(assignment);
+    out.assignments.push_back(std::move(assignment));
     out.wheres.push_back(item.where());
   }
   return out;
@@ -169,7 +143,7 @@ SweepEvalSpec eval_spec(const ConfigNode* node) {
   }
   if (const ConfigNode* n = node->find("record")) eval.record = natural(*n, "eval.record", 0);
   if (const ConfigNode* n = node->find("best")) {
-    eval.best = boolean(*n, "eval.best");
+    eval.best = parse_bool(*n, "eval.best");
     eval.best_where = node->key_where("best");
   }
   Overrides set = overrides(node->find("set"), "eval.set");
@@ -183,7 +157,7 @@ enum class GridOrder { kMethodsFirst, kSeedsFirst };
 
 GridOrder grid_order(const ConfigNode* node) {
   if (node == nullptr) return GridOrder::kMethodsFirst;
-  const std::string& value = text(*node, "order");
+  const std::string value = parse_string(*node, "order");
   if (value == "methods_first") return GridOrder::kMethodsFirst;
   if (value == "seeds_first") return GridOrder::kSeedsFirst;
   throw ConfigError(node->where(), "order",

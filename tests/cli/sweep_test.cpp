@@ -86,6 +86,32 @@ TEST(Sweep, AnUnknownKeyIsRefusedOnOneLineBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Sweep, ItsScalarsAreReadByTheConfigRulesAndRefusedAtTheirPlace) {
+  const std::string head = "configs: [" + shipped_config("ppo") + "]\n";
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {"seeds: [0, -1]\n", ":2:12: seeds: must be >= 0, got -1"},
+      {"seeds: [0x1]\n", ":2:9: seeds: expected an integer, got '0x1'"},
+      {"seeds: [0]\neval: {episodes: 0}\n", ":3:18: eval.episodes: must be >= 1, got 0"},
+      {"seeds: [0]\neval: {record: 1.5}\n", ":3:16: eval.record: expected an integer, got '1.5'"},
+      {"seeds: [0]\neval: {best: yes}\n", ":3:14: eval.best: expected true or false, got 'yes'"},
+      // Quoted, "true" is a string, as in a config.
+      {"seeds: [0]\neval: {best: 'true'}\n",
+       ":3:14: eval.best: expected true or false, got 'true'"},
+      {"seeds: [0]\norder: [seeds_first]\n", ":3:8: order: expected a string, got a list"}};
+  const fs::path out = testing::scratch_dir("out") / "sweep";
+  for (const auto& [text, error] : refused) {
+    const fs::path file = sweep_file(head + text);
+    const HostRun run = sweep(file, out, {"--list"});
+    EXPECT_EQ(run.status, 2) << text;
+    EXPECT_EQ(run.err, "mthrl: config error: " + file.string() + error + "\n") << text;
+  }
+  // Any letter case, as a config's booleans.
+  const HostRun capital =
+      sweep(sweep_file(head + "seeds: [0]\neval: {best: True}\n"), out, {"--list"});
+  EXPECT_EQ(capital.status, 0) << capital.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Sweep, AnOverrideThatFailsValidationIsRefusedAtItsPlaceBeforeAnyRun) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path file =

@@ -3,13 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
-#include <cmath>
-#include <cstdlib>
 #include <set>
 
 #include "mthrl/config/error.hpp"
+#include "mthrl/config/scalar.hpp"
 #include "mthrl/config/suggest.hpp"
 #include "mthrl/registry.hpp"
 #include "mthrl/runner/runner_options.hpp"
@@ -18,76 +15,11 @@
 namespace mthrl {
 namespace {
 
-// --- Scalar conversion: one function per YAML scalar type the schema accepts ---
-
-std::string describe(const ConfigNode& node) {
-  switch (node.kind()) {
-    case ConfigNode::Kind::kNull:
-      return "nothing";
-    case ConfigNode::Kind::kScalar:
-      return "'" + node.text() + "'";
-    case ConfigNode::Kind::kSequence:
-      return "a list";
-    case ConfigNode::Kind::kMap:
-      return "a map";
-  }
-  return "?";
-}
-
-[[noreturn]] void type_error(const ConfigNode& node, const std::string& path,
-                             const char* expected) {
-  throw ConfigError(node.where(), path,
-                    fmt::format("expected {}, got {}", expected, describe(node)));
-}
-
-bool parse_bool(const ConfigNode& node, const std::string& path) {
-  if (node.is_scalar() && !node.quoted()) {
-    std::string t = node.text();
-    std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (t == "true") return true;
-    if (t == "false") return false;
-  }
-  type_error(node, path, "true or false");
-}
-
-std::int64_t parse_int(const ConfigNode& node, const std::string& path) {
-  if (node.is_scalar() && !node.quoted()) {
-    const std::string& t = node.text();
-    const char* begin = t.data() + (t.starts_with('+') ? 1 : 0);
-    std::int64_t value = 0;
-    auto [end, ec] = std::from_chars(begin, t.data() + t.size(), value);
-    if (ec == std::errc::result_out_of_range) {
-      throw ConfigError(node.where(), path, fmt::format("integer out of range: {}", t));
-    }
-    if (ec == std::errc() && end == t.data() + t.size() && !t.empty()) return value;
-  }
-  type_error(node, path, "an integer");
-}
-
-double parse_real(const ConfigNode& node, const std::string& path) {
-  if (node.is_scalar() && !node.quoted()) {
-    const std::string& t = node.text();
-    // YAML spells infinity .inf; NaN is never a valid setting.
-    if (t == ".inf" || t == "+.inf" || t == ".Inf" || t == ".INF") return HUGE_VAL;
-    if (t == "-.inf" || t == "-.Inf" || t == "-.INF") return -HUGE_VAL;
-    if (!t.empty() && t.find_first_of("nN") == std::string::npos) {
-      char* end = nullptr;
-      errno = 0;
-      double value = std::strtod(t.c_str(), &end);
-      if (end == t.c_str() + t.size() && errno != ERANGE) return value;
-    }
-  }
-  type_error(node, path, "a number");
-}
-
-std::string parse_string(const ConfigNode& node, const std::string& path) {
-  if (!node.is_scalar()) type_error(node, path, "a string");
-  return node.text();
-}
+// --- Values: scalars read by mthrl/config/scalar.hpp, lists of them ---
 
 template <class T, class Parse>
 std::vector<T> parse_list(const ConfigNode& node, const std::string& path, Parse parse) {
-  if (!node.is_sequence()) type_error(node, path, "a list");
+  if (!node.is_sequence()) throw_type_error(node, path, "a list");
   std::vector<T> values;
   for (const auto& item : node.items()) values.push_back(parse(item, path));
   return values;
@@ -109,7 +41,7 @@ Value parse_value(const KeySpec& spec, const ConfigNode& node, const std::string
     case KeyType::kIntList:
       return parse_list<std::int64_t>(node, path, parse_int);
   }
-  type_error(node, path, "a value");
+  throw_type_error(node, path, "a value");
 }
 
 // --- Walking a section: nested maps become dotted key names ---
@@ -145,7 +77,7 @@ struct Walk {
         if (!problem.empty()) throw ConfigError(value.where(), path, problem);
         settings.put(name, std::move(parsed), value.where(), true);
       } else if (is_prefix(name)) {
-        if (!value.is_map()) type_error(value, path, "a map");
+        if (!value.is_map()) throw_type_error(value, path, "a map");
         visit(value, name);
       } else {
         throw ConfigError(
@@ -199,7 +131,7 @@ Settings validate_keys(const ConfigNode& node, const std::string& section,
                        const std::vector<KeySpec>& keys, std::string owner, bool skips_plugin) {
   Settings settings(section);
   if (!node.is_map() && node.kind() != ConfigNode::Kind::kNull) {
-    type_error(node, section, "a map of settings");
+    throw_type_error(node, section, "a map of settings");
   }
   Walk walk{keys, std::move(owner), skips_plugin, {}, settings};
   for (const auto& key : keys) walk.names.push_back(key.name());
@@ -253,7 +185,7 @@ ExperimentConfig validate_experiment(const ConfigNode& root, const Registry& reg
     const std::string list = available.empty()
                                  ? "none is installed"
                                  : fmt::format("available: {}", fmt::join(available, ", "));
-    if (!section->is_map()) type_error(*section, rule.name, "a map with 'plugin: NAME'");
+    if (!section->is_map()) throw_type_error(*section, rule.name, "a map with 'plugin: NAME'");
     const ConfigNode* plugin = section->find("plugin");
     if (plugin == nullptr) {
       throw ConfigError(
