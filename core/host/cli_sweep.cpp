@@ -71,6 +71,7 @@ int run_one(const SweepPlan& plan, std::int64_t index, const std::vector<std::st
         fmt::format("--index {}: the sweep has runs 0..{}", index, plan.runs.size() - 1));
   }
   const auto i = static_cast<std::size_t>(index);
+  const StopWatcher watcher(nullptr);  // passes SIGINT or SIGTERM on to the run's `mthrl`
   const RunOutcome outcome = execute_run(plan, i, global);
   const PlannedRun& run = plan.runs[i];
   switch (outcome.status) {

@@ -247,6 +247,38 @@ TEST(Sweep, AKilledSweepFinishesOnARerunWithoutRedoingFinishedRuns) {
   EXPECT_THAT(read_file(out / "aggregate.md"), HasSubstr("Runs: 3 of 3 complete"));
 }
 
+// Sends SIGTERM to the sweep `pid` alone once a run under `out` is training, and waits for the
+// sweep to exit: the run's directory, and the sweep's exit status (-1 unless it exited).
+struct Stopped {
+  fs::path run;
+  int status = -1;
+};
+Stopped sigterm_while_training(pid_t pid, const fs::path& out) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  Stopped stopped;
+  while (stopped.run.empty() && std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(out / "runs")) {
+      for (const auto& entry : fs::directory_iterator(out / "runs")) {
+        if (lines(read_file(entry.path() / "progress.csv")).size() > 2) stopped.run = entry.path();
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (stopped.run.empty() || ::kill(pid, SIGTERM) != 0) ::kill(pid, SIGKILL);
+  int status = 0;
+  if (::waitpid(pid, &status, 0) == pid && WIFEXITED(status)) stopped.status = WEXITSTATUS(status);
+  return stopped;
+}
+
+// The run's log says that the signal stopped its training with a checkpoint: between two steps,
+// or between an episode and the next, wherever the signal found it.
+void expect_stopped_with_a_checkpoint(const fs::path& out, const fs::path& run) {
+  EXPECT_EQ(run.extension(), ".partial");
+  EXPECT_THAT(read_file(out / "logs" / (run.stem().string() + ".log")),
+              ::testing::ContainsRegex("stopped by SIGTERM (after episode|in training episode) "
+                                       "[0-9]+.*; checkpoint written"));
+}
+
 TEST(Sweep, SigtermStopsTheSweepAndItsRunWithACheckpointAndARerunResumesIt) {
   if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
   const fs::path file = mthrl_h_sweep("[0, 1]", 200, 1);
@@ -255,36 +287,45 @@ TEST(Sweep, SigtermStopsTheSweepAndItsRunWithACheckpointAndARerunResumesIt) {
   const pid_t pid =
       start_host({"sweep", file.string(), "--out", out.string(), "--workers", "1"}, log);
   ASSERT_GT(pid, 0);
-  // SIGTERM to the sweep alone, once its first run is training: the sweep passes it on.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  fs::path partial;
-  while (partial.empty() && std::chrono::steady_clock::now() < deadline) {
-    if (fs::exists(out / "runs")) {
-      for (const auto& entry : fs::directory_iterator(out / "runs")) {
-        if (lines(read_file(entry.path() / "progress.csv")).size() > 2) partial = entry.path();
-      }
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ASSERT_FALSE(partial.empty()) << "the first run never trained";
-  ASSERT_EQ(::kill(pid, SIGTERM), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 143);
+  const Stopped stopped = sigterm_while_training(pid, out);
+  ASSERT_FALSE(stopped.run.empty()) << "the first run never trained";
+  EXPECT_EQ(stopped.status, 143);
   EXPECT_THAT(read_file(log), HasSubstr("mthrl: sweep stopped by SIGTERM: 0 of 2 runs complete"));
-  EXPECT_EQ(partial.extension(), ".partial");
-  const fs::path run_log = out / "logs" / (partial.stem().string() + ".log");
-  // Wherever the signal found it: between two steps, or between an episode and the next.
-  EXPECT_THAT(read_file(run_log),
-              ::testing::ContainsRegex("stopped by SIGTERM (after episode|in training episode) "
-                                       "[0-9]+.*; checkpoint written"));
+  expect_stopped_with_a_checkpoint(out, stopped.run);
   EXPECT_EQ(run_dirs(out).size(), 1u);  // the second run never started
 
   const HostRun rerun = sweep(file, out, {"--workers", "1"});
   ASSERT_EQ(rerun.status, 0) << rerun.err;
-  EXPECT_THAT(read_file(run_log), HasSubstr("resuming"));
+  EXPECT_THAT(read_file(out / "logs" / (stopped.run.stem().string() + ".log")),
+              HasSubstr("resuming"));
   EXPECT_THAT(read_file(out / "aggregate.md"), HasSubstr("Runs: 2 of 2 complete"));
+}
+
+// The Slurm-array form: `--index I` passes the signal on to its run as a whole sweep does.
+TEST(Sweep, SigtermStopsAnIndexRunWithACheckpointAndTheSameIndexResumesIt) {
+  if (!kAllPlugins) GTEST_SKIP() << "needs every plugin";
+  const fs::path file = mthrl_h_sweep("[0, 1]", 200, 1);
+  const fs::path out = testing::scratch_dir("out") / "sweep";
+  const fs::path log = testing::scratch_dir("log") / "log";
+  const pid_t pid =
+      start_host({"sweep", file.string(), "--out", out.string(), "--index", "1"}, log);
+  ASSERT_GT(pid, 0);
+  const Stopped stopped = sigterm_while_training(pid, out);
+  ASSERT_FALSE(stopped.run.empty()) << "the run never trained";
+  EXPECT_EQ(stopped.status, 143);
+  EXPECT_THAT(stopped.run.filename().string(), StartsWith("mthrl_h-s1-"));
+  EXPECT_THAT(read_file(log), HasSubstr(stopped.run.stem().string() +
+                                        " stopped; its checkpoint resumes it in the next sweep"));
+  expect_stopped_with_a_checkpoint(out, stopped.run);
+
+  const HostRun rerun = sweep(file, out, {"--index", "1"});
+  ASSERT_EQ(rerun.status, 0) << rerun.err;
+  EXPECT_THAT(read_file(out / "logs" / (stopped.run.stem().string() + ".log")),
+              HasSubstr("resuming"));
+  const std::vector<std::string> listed = lines(sweep(file, out, {"--list"}).out);
+  ASSERT_EQ(listed.size(), 2u);
+  EXPECT_THAT(listed[0], ::testing::EndsWith("\tpending"));  // the other index never ran
+  EXPECT_THAT(listed[1], ::testing::EndsWith("\tcomplete"));
 }
 
 TEST(Sweep, AFailedRunIsReportedWithItsErrorAndDoesNotStopTheOthers) {
