@@ -46,9 +46,14 @@ def run_name(run_dir):
     return run_dir.name.rsplit("-", 1)[0]
 
 
+def complete_runs(sweep_dir):
+    """The run directories stamped complete by `mthrl sweep` (not those under way, *.partial)."""
+    return sorted(d for d in (sweep_dir / "runs").iterdir() if (d / "sweep-run.yaml").exists())
+
+
 def per_run(sweep_dir):
     runs = []
-    for run_dir in sorted((sweep_dir / "runs").iterdir()):
+    for run_dir in complete_runs(sweep_dir):
         best_table = run_dir / "test-best" / "table.csv"
         if not best_table.exists():
             continue
@@ -102,7 +107,7 @@ def print_both_ways(sweep_dir, runs):
     final = aggregate(sweep_dir / "aggregate.csv")
     best = aggregate(sweep_dir / "aggregate-best.csv")
     complete = {}
-    for run_dir in (sweep_dir / "runs").iterdir():
+    for run_dir in complete_runs(sweep_dir):
         method = read_rows(run_dir / "test" / "table.csv")[0]["method"]
         complete.setdefault(method, []).append((run_dir / "test-best" / "table.csv").exists())
     methods = [m for m in dict.fromkeys(method for _, method in final)
