@@ -26,19 +26,18 @@ def mean_of(cell):
     return float(re.match(r"-?[0-9.]+", cell).group(0))
 
 
-def best_episode(eval_csv):
-    """The episode of the first validation with the highest mean TR: the one model-best/ keeps
-    (the runner replaces model-best/ only on a strictly higher TR)."""
-    best, at = None, None
-    for row in read_rows(eval_csv):
-        tr = float(row["TR"])
-        if best is None or tr > best:
-            best, at = tr, int(row["episode"])
-    return at
+def std_of(cell):
+    """The std of a "mean(std)" cell, as written."""
+    return cell.split("(")[1].rstrip(")")
 
 
-def last_episode(eval_csv):
-    return int(read_rows(eval_csv)[-1]["episode"])
+def validation_episodes(eval_csv):
+    """(best, last): the episode of the first validation with the highest mean TR, the one
+    model-best/ keeps (the runner replaces model-best/ only on a strictly higher TR), and the
+    episode of the last validation."""
+    rows = read_rows(eval_csv)
+    best = max(rows, key=lambda row: float(row["TR"]))  # max() keeps the first of equals
+    return int(best["episode"]), int(rows[-1]["episode"])
 
 
 def run_name(run_dir):
@@ -47,28 +46,22 @@ def run_name(run_dir):
 
 
 def complete_runs(sweep_dir):
-    """The run directories stamped complete by `mthrl sweep` (not those under way, *.partial)."""
-    return sorted(d for d in (sweep_dir / "runs").iterdir() if (d / "sweep-run.yaml").exists())
-
-
-def per_run(sweep_dir):
+    """Every run stamped complete by `mthrl sweep` (not those under way, *.partial): its final
+    model's test, and its best-validated model's where it has that test (else "best_tr" is None)."""
     runs = []
-    for run_dir in complete_runs(sweep_dir):
-        best_table = run_dir / "test-best" / "table.csv"
-        if not best_table.exists():
+    for run_dir in sorted((sweep_dir / "runs").iterdir()):
+        if not (run_dir / "sweep-run.yaml").exists():
             continue
         final = read_rows(run_dir / "test" / "table.csv")[0]
-        best = read_rows(best_table)[0]
-        runs.append({
-            "name": run_name(run_dir),
-            "method": final["method"],
-            "best_at": best_episode(run_dir / "eval.csv"),
-            "last_at": last_episode(run_dir / "eval.csv"),
-            "final_tr": mean_of(final["TR"]),
-            "final_cr": mean_of(final["CR_episode"]),
-            "best_tr": mean_of(best["TR"]),
-            "best_cr": mean_of(best["CR_episode"]),
-        })
+        best_table = run_dir / "test-best" / "table.csv"
+        run = {"name": run_name(run_dir), "method": final["method"], "best_tr": None}
+        if best_table.exists():
+            best = read_rows(best_table)[0]
+            best_at, last_at = validation_episodes(run_dir / "eval.csv")
+            run.update(best_at=best_at, last_at=last_at, final_tr=mean_of(final["TR"]),
+                       final_cr=mean_of(final["CR_episode"]), best_tr=mean_of(best["TR"]),
+                       best_cr=mean_of(best["CR_episode"]))
+        runs.append(run)
     return runs
 
 
@@ -106,12 +99,9 @@ def aggregate(path):
 def print_both_ways(sweep_dir, runs):
     final = aggregate(sweep_dir / "aggregate.csv")
     best = aggregate(sweep_dir / "aggregate-best.csv")
-    complete = {}
-    for run_dir in complete_runs(sweep_dir):
-        method = read_rows(run_dir / "test" / "table.csv")[0]["method"]
-        complete.setdefault(method, []).append((run_dir / "test-best" / "table.csv").exists())
+    lacking = {run["method"] for run in runs if run["best_tr"] is None}
     methods = [m for m in dict.fromkeys(method for _, method in final)
-               if all(complete.get(m, [False])) and ("pooled", m) in best]
+               if m not in lacking and ("pooled", m) in best]
     print("\n| Method, all seeds | final: TR [seed spread] | CR_episode | CDD [m] "
           "| best-validated: TR [seed spread] | CR_episode | CDD [m] |")
     print("|:---|---:|---:|---:|---:|---:|---:|")
@@ -119,7 +109,7 @@ def print_both_ways(sweep_dir, runs):
         cells = []
         for table in (final, best):
             pooled, spread = table[("pooled", m)], table[("seed_means", m)]
-            cells.append(f"{mean_of(pooled['TR']):.2f} [{spread['TR'].split('(')[1][:-1]}] "
+            cells.append(f"{mean_of(pooled['TR']):.2f} [{std_of(spread['TR'])}] "
                          f"| {pooled['CR_episode']} | {mean_of(pooled['CDD']):.2f}")
         print(f"| {m} | {cells[0]} | {cells[1]} |")
 
@@ -130,9 +120,10 @@ def main():
     sweep_dir = pathlib.Path(sys.argv[1])
     if not (sweep_dir / "runs").is_dir():
         sys.exit(f"{sweep_dir}: no runs/ directory (not a sweep's output)")
-    runs = per_run(sweep_dir)
-    print_per_run(runs)
-    print_summary(runs)
+    runs = complete_runs(sweep_dir)
+    both = [run for run in runs if run["best_tr"] is not None]
+    print_per_run(both)
+    print_summary(both)
     print_both_ways(sweep_dir, runs)
 
 
