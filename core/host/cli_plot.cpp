@@ -1,7 +1,7 @@
 // `mthrl plot RUN_DIR|SWEEP_DIR [--out DIR] [--window N]`: the paper's Figs. 3-6 as PNG and SVG
 // through gnuplot (Debian's gnuplot-nox), from progress.csv and the test episodes'
 // distributions.csv (the steps binned by `mthrl eval`):
-//   fig3_training            TR during training, a moving average, with the seeds' band
+//   fig3_training            TR during training, a moving average, mean +- std over the seeds
 //   fig4_acceleration_speed  joint distribution of speed and acceleration in the test episodes
 //   fig5_steering_cdd        joint distribution of CDD and steering
 //   fig6_ttc                 boxplots of TTC-C and TTC-T
@@ -75,7 +75,7 @@ std::string training_script(const std::vector<MethodRuns>& methods, const Shown&
                             const fs::path& dir, int window) {
   std::string s = header(1100, 500);  // the key right of the plot, off the curves
   s += fmt::format(
-      "set title 'Training: TR, moving average of {} episodes (band: min to max over the seeds)'\n"
+      "set title 'Training: TR, moving average of {} episodes (band: mean +- std over the seeds)'\n"
       "set xlabel 'episode'\nset ylabel 'TR'\nset key outside right top\nset grid\nplot ",
       window);
   for (const std::size_t k : shown) {

@@ -9,6 +9,7 @@
 
 #include "mthrl/io/atomic_file.hpp"
 #include "mthrl/io/csv_columns.hpp"
+#include "mthrl/metrics/statistics.hpp"
 #include "run_setup.hpp"
 
 namespace mthrl::host::plot {
@@ -70,15 +71,13 @@ bool write_training_curve(const MethodRuns& m, int window, const fs::path& out) 
   if (smoothed.empty()) return false;
   std::size_t n = episodes.size();
   for (const std::vector<double>& s : smoothed) n = std::min(n, s.size());
-  std::string text = "# episode mean min max (TR, moving average)\n";
+  std::string text = "# episode mean mean-std mean+std (TR, moving average; std over the runs)\n";
+  std::vector<double> at_episode(smoothed.size());
   for (std::size_t i = 0; i < n; ++i) {
-    double sum = 0, lo = smoothed[0][i], hi = smoothed[0][i];
-    for (const std::vector<double>& s : smoothed) {
-      sum += s[i];
-      lo = std::min(lo, s[i]);
-      hi = std::max(hi, s[i]);
-    }
-    text += fmt::format("{} {} {} {}\n", episodes[i], sum / smoothed.size(), lo, hi);
+    for (std::size_t r = 0; r < smoothed.size(); ++r) at_episode[r] = smoothed[r][i];
+    const metrics::MeanStd band = metrics::mean_std(at_episode);
+    text += fmt::format("{} {} {} {}\n", episodes[i], band.mean, band.mean - band.std,
+                        band.mean + band.std);
   }
   write_file_atomically(out, text);
   return true;

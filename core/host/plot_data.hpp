@@ -24,9 +24,9 @@ struct MethodRuns {
 std::vector<MethodRuns> find_runs(const std::filesystem::path& dir);
 
 // Fig. 3: per training episode, the TR of each run averaged over the last `window` episodes,
-// then the mean, minimum and maximum over the method's runs (the seed band), as rows
-// "episode mean min max" (episodes that every run reached). False when no run has a
-// progress.csv with a row.
+// then the mean over the method's runs and the band mean +- std (the population std over the
+// runs, as the seed spread of the tables), as rows "episode mean mean-std mean+std" (episodes
+// that every run reached). False when no run has a progress.csv with a row.
 bool write_training_curve(const MethodRuns& m, int window, const std::filesystem::path& out);
 
 // The binned test steps of a method's runs (their test/distributions.csv, pooled) for

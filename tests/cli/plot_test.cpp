@@ -4,8 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
+#include "mthrl/io/csv_columns.hpp"
 #include "mthrl/metrics/step_distributions.hpp"
 #include "support/host_run.hpp"
 #include "support/test_paths.hpp"
@@ -81,6 +83,7 @@ TEST(Plot, DrawsOneCurveWithASeedBandPerMethodOfASweep) {
   const std::filesystem::path sweep = testing::scratch_dir("sweep");
   evaluated_run(sweep / "runs" / "mthrl_h-s0", "0");
   evaluated_run(sweep / "runs" / "mthrl_h-s1", "1");
+  evaluated_run(sweep / "runs" / "mthrl_h-s2", "2");
   // A run under way is not drawn, and a method without a training (the rule reference) is
   // left out of Fig. 3 only.
   evaluated_run(sweep / "runs" / "ppo-s0.partial", "0");
@@ -123,6 +126,27 @@ TEST(Plot, DrawsOneCurveWithASeedBandPerMethodOfASweep) {
   EXPECT_THAT(fig3, ::testing::Not(HasSubstr("idm_stanley")));
   EXPECT_THAT(fig3, ::testing::Not(HasSubstr("ppo")));
   EXPECT_THAT(read(out / "data" / "fig6_ttc.gp"), HasSubstr("idm_stanley T"));
+  // Fig. 3's band: at episode 1 the moving average is each run's own TR, so the row holds the
+  // three seeds' mean and mean +- their population std (narrower than their range).
+  std::vector<double> first;
+  for (const char* run : {"mthrl_h-s0", "mthrl_h-s1", "mthrl_h-s2"}) {
+    first.push_back(
+        io::read_csv_columns(sweep / "runs" / run / "progress.csv", {"TR"}).at("TR").front());
+  }
+  const double expected_mean = (first[0] + first[1] + first[2]) / 3;
+  double squares = 0;
+  for (const double tr : first) squares += (tr - expected_mean) * (tr - expected_mean);
+  const double expected_std = std::sqrt(squares / 3);
+  ASSERT_GT(expected_std, 0);
+  const std::vector<std::string> curve = lines(read(out / "data" / "training_1.dat"));  // k 1
+  ASSERT_EQ(curve.size(), 4u);  // the header and episodes 1-3
+  std::istringstream row(curve[1]);
+  double episode = 0, mean = 0, lower = 0, upper = 0;
+  row >> episode >> mean >> lower >> upper;
+  EXPECT_EQ(episode, 1);
+  EXPECT_NEAR(mean, expected_mean, 1e-9);
+  EXPECT_NEAR(lower, expected_mean - expected_std, 1e-9);
+  EXPECT_NEAR(upper, expected_mean + expected_std, 1e-9);
   // Fig. 6: one box of TTC-C and one of TTC-T, ordered whisker <= q1 <= median <= q3 <= whisker.
   const std::vector<std::string> boxes = lines(read(out / "data" / "ttc_0.dat"));
   ASSERT_EQ(boxes.size(), 3u);
